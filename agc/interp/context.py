@@ -38,19 +38,33 @@ class OpContext:
     ``mode``   the MODE cell (MODE_TP / MODE_DP / MODE_VECTOR)
     ``ovfind`` the OVFIND cell (an op that overflows sets it non-zero, as the flight code does)
     ``vac``    the job's VAC area (43 words, a list), for LVSQUARE/LV and the push-down list
+    ``pushloc`` the push-down pointer, VAC-relative (PUSHLOC - FIXLOC)
     ``cost``   MCTs charged so far (see the module docstring)
     ``alarms`` program alarm codes raised (ALARM: the job goes on), in order
     """
 
-    __slots__ = ("mpac", "mode", "ovfind", "vac", "cost", "alarms")
+    __slots__ = ("mpac", "mode", "ovfind", "vac", "pushloc", "cost", "alarms")
 
-    def __init__(self, mpac=None, mode: int = MODE_DP, ovfind: int = 0, vac=None):
+    def __init__(self, mpac=None, mode: int = MODE_DP, ovfind: int = 0, vac=None,
+                 pushloc: int = 0):
         self.mpac = list(mpac) if mpac is not None else [0] * 7
         self.mode = mode
         self.ovfind = ovfind
         self.vac = list(vac) if vac is not None else [0] * 43
+        self.pushloc = pushloc
         self.cost = 0
         self.alarms: list[int] = []
+
+    def pop(self, n: int) -> list[int]:
+        """Pop ``n`` words off the push-down list (PUSHLOC moves down first)."""
+        self.pushloc -= n
+        return self.vac[self.pushloc:self.pushloc + n]
+
+    def push(self, words) -> None:
+        """Push words at PUSHLOC and advance it."""
+        for w in words:
+            self.vac[self.pushloc] = w
+            self.pushloc += 1
 
     def alarm(self, code: int) -> None:
         """A non-fatal program alarm (TC ALARM): recorded; the op goes on."""
