@@ -39,19 +39,34 @@ VAC = 0o401          # VAC1: the job's VAC area, FIXLOC
 MPAC, MODE, LOC, BANKSET, PUSHLOC, PRIORITY = 0o154, 0o163, 0o164, 0o165, 0o166, 0o167
 FIXLOC, OVFIND, NEWJOB, FAILREG = 0o120, 0o121, 0o067, 0o375
 STATE = 0o74         # flagwords, 12 of them in Luminary099
+# Luminary099's interpreter entry points and abort entries (fixed-fixed), as our assembler
+# places them; a native run traps there, so recordings replay on an empty rope.
+LUMINARY099_ENTRIES = {"INTPRET": 0o6037, "DANZIG": 0o6061, "NOIBNKSW": 0o6063,
+                       "POODOO": 0o5652, "BAILOUT": 0o5634, "ABORT": 0o5644, "CCSHOLE": 0o5705,
+                       "CURTAINS": 0o5711}
 
 
 class FlightInterpreter:
     """Luminary099's interpreter running in the emulator (reference engine off: numba kernel)."""
 
-    def __init__(self, source_dir: str | os.PathLike, *, cache: str | os.PathLike | None = None):
+    def __init__(self, source_dir: str | os.PathLike | None = None, *,
+                 cache: str | os.PathLike | None = None):
+        """``source_dir``: the Luminary099 source; None for a machine with an empty rope, on
+        which only ``native=True`` runs are possible (what CI does)."""
+        import numpy as np
+
+        self._cache: dict[str, tuple] = {}
+        if source_dir is None:
+            self.symbols = dict(LUMINARY099_ENTRIES)
+            self.rom = np.zeros(Lay.FIXED_WORDS, dtype=np.int64)
+            self.flight = False
+            return
+        self.flight = True
         src = Path(source_dir)
         cache = Path(cache) if cache else Path("/tmp/flight_oracle_cache")
         cache.mkdir(parents=True, exist_ok=True)
         sym_path = cache / "luminary099_symbols.json"
         rope_path = cache / "luminary099.npy"
-        import numpy as np
-
         if sym_path.exists() and rope_path.exists():
             self.symbols = json.loads(sym_path.read_text())
             self.rom = np.load(rope_path)
@@ -69,7 +84,9 @@ class FlightInterpreter:
             self.rom = np.array(a.rope.words, dtype=np.int64)
             sym_path.write_text(json.dumps(self.symbols))
             np.save(rope_path, self.rom)
-        self._cache: dict[str, tuple] = {}
+        for k, v in LUMINARY099_ENTRIES.items():
+            if int(self.symbols[k]) != v:
+                raise RuntimeError(f"Luminary099 {k} is at {int(self.symbols[k]):o}, not {v:o}")
 
     def address(self, name: str) -> int:
         return int(self.symbols[name])
@@ -82,18 +99,24 @@ class FlightInterpreter:
     def build(self, lines: list[str], symbols: dict[str, int] | None = None) -> tuple:
         """Assemble a snippet; returns (words, done_offset). ``symbols``: name -> address
         (octal erasable ECADR, or a fixed address the snippet defines itself)."""
-        key = json.dumps([lines, sorted((symbols or {}).items())])
+        key = json.dumps([lines, sorted((symbols or {}).items(), key=str)])
         if key in self._cache:
             return self._cache[key]
         text = self._equates()
         for n, v in sorted((symbols or {}).items()):
-            text += f"{n:<8}EQUALS  {v:o}\n"
+            if isinstance(v, str):  # a number as written, e.g. a flag number "48D"
+                text += f"{n}\t=\t{v}\n"
+            elif v < 0o4000:  # an erasable cell: declare it as one, so it is an address
+                text += f"        SETLOC  {v:o}\n{n:<8}ERASE\n"
+            else:
+                text += f"{n:<8}EQUALS  {v:o}\n"
         text += f"        BANK    {ORACLE_BANK:o}\n"
         text += "ORACLE  TC      INTPRET\n"
         for ln in lines:
             ln = ln.rstrip()
-            if ln.startswith("@"):
-                text += ln[1:] + "\n"      # "@LABEL  OP ..." : a labelled line, as written
+            if ln.startswith("@"):       # "@LABEL OP ...": a labelled line
+                label, _, rest = ln[1:].partition(" ")
+                text += f"{label:<8}{rest.strip()}\n"
             else:
                 text += "        " + ln.strip() + "\n"
         text += "        EXIT\n"
@@ -114,11 +137,13 @@ class FlightInterpreter:
             mpac: list[int] | None = None, mode: int = 0, cells: dict[int, list[int]] | None = None,
             pushloc: int = 0, vac: dict[int, int] | None = None, ovfind: int = 0,
             flags: dict[int, int] | None = None, max_mct: int = 200_000,
-            read: dict[str, tuple[int, int]] | None = None) -> dict:
+            read: dict[str, tuple[int, int]] | None = None, native: bool = False) -> dict:
         """Run one snippet. ``cells``: erasable address (12-bit unswitched, or E-bank ECADR
         >= 01400 as bank*0400+offset... given as the interpretive ECADR) -> words.
         ``vac``: VAC-relative offset -> word (push-down list, X1=38, X2=39, S1=40, S2=41).
         ``read``: name -> (ECADR, count) to read back after the run."""
+        if not native and not self.flight:
+            raise RuntimeError("no flight rope: only native runs")
         words, done_off, _ = self.build(lines, symbols)
         m = Machine(alarms=0)
         m.rom[:] = self.rom
@@ -153,7 +178,29 @@ class FlightInterpreter:
         for a12 in stops:
             m.set_trap(_ff_full(a12))
         start = m.mct
-        stop = m.run(max_mct)
+        aborted = []
+        if native:
+            from agc.interp.dispatch import Interpreter
+            from agc.interp.runner import run as run_native
+
+            def on_alarm(code):
+                for i in range(3):
+                    if mem[FAILREG + i] == 0:
+                        mem[FAILREG + i] = code
+                        return
+
+            def on_abort(code):
+                aborted.append(code)
+                on_alarm(code)
+                m.z = int(self.symbols["POODOO"])
+
+            s = self.symbols
+            interp = Interpreter(m, {"INTPRET": s["INTPRET"], "INTPRET3": s["INTPRET"] + 3,
+                                     "DANZIG": s["DANZIG"], "NOIBNKSW": s["NOIBNKSW"]},
+                                 on_alarm=on_alarm, on_abort=on_abort, catch_up=None)
+            stop = run_native(m, interp, max_mct)
+        else:
+            stop = m.run(max_mct)
         pc = m.z
         where = "DONE" if (stop.reason == Lay.STOP_TRAP and pc == 0o2000 + done_off) else \
             stops.get(pc, f"stop {stop.name} at {pc:o}")
