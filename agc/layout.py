@@ -145,7 +145,8 @@ S_GOJAMS = 26  # hardware restarts since power-up
 S_LAST_RUPT = 27  # number of the last interrupt taken (0 = EDRUPT with none pending)
 S_RUPTS_TAKEN = 28  # interrupts taken since power-up
 S_CTR_CYCLES = 29  # MCTs spent in unprogrammed (counter) sequences since power-up
-S_PULSE = 30  # unused slot kept for ABI stability
+S_ISR_MCT = 30  # MCTs spent inside interrupt service routines (entry to RESUME) since power-up
+S_ISR_START = 31  # MCT of the current interrupt's entry
 S_OUT10 = 32  # 16 words: the last relay word written to channel 10 for each row (0..15)
 S_HIDDEN = 48  # 8 words: the core cells behind registers 0-7, reachable only as E0,1400-1407
 ST_SIZE = 56

@@ -32,9 +32,54 @@ class LGC:
                  check_parity: bool | None = None):
         self.machine = Machine(engine=engine, alarms=alarms)
         self.symbols: dict[str, int] = {}
+        self.erasable: dict[str, int] = {}  # erasable symbols: flat addresses (bank*0400+offset)
         self.rope_path: str | None = None
+        self.os = None  # the native operating layer (agc.sched), when the rope has its entries
         if rope is not None:
             self.load_rope(rope, check_parity=check_parity)
+
+    @classmethod
+    def system(cls, source: str | None = None, *, extra: str = "", **kw) -> "LGC":
+        """An LGC running the project rope with its native operating layer.
+
+        ``source``: an AGC source file (default programs/system/main.agc); ``extra``: source text
+        appended to it (tests add jobs, tasks and a restart table this way)."""
+        from .asm import assemble, assemble_text
+
+        path = Path(source) if source else SYSTEM_SOURCE
+        if extra:
+            text = path.read_text() + "\n" + extra
+            cwd = Path.cwd()
+            import os
+
+            os.chdir(path.parent)
+            try:
+                asm = assemble_text(text, name=path.name)
+            finally:
+                os.chdir(cwd)
+        else:
+            asm = assemble(path)
+        if not asm.ok:
+            raise ValueError(str(asm.errors[0]))
+        return cls.from_assembly(asm, **kw)
+
+    @classmethod
+    def from_assembly(cls, asm, **kw) -> "LGC":
+        """An LGC with an assembled rope, its symbols, and the native services it has entries for."""
+        from .sched import OperatingLayer
+
+        lgc = cls(**kw)
+        asm.rope.install(lgc.machine)
+        lgc.rope_path = "<assembled>"
+        for name, sym in asm.symbols.items():
+            if sym.value is None:
+                continue
+            lgc.symbols[name] = int(sym.value)
+            if sym.kind == "E":
+                lgc.erasable[name] = int(sym.value)
+        if "INTPRET" in lgc.symbols and "GOPROG" in lgc.symbols:
+            lgc.os = OperatingLayer(lgc.machine, lgc.symbols)
+        return lgc
 
     @classmethod
     def demo(cls, **kw) -> "LGC":
@@ -90,6 +135,8 @@ class LGC:
         """Run for ``seconds`` of LGC time (or ``mct`` cycles, or until an absolute MCT)."""
         if seconds is not None:
             mct = round(seconds * Lay.MCT_PER_SECOND)
+        if self.os is not None and instructions is None and trace is None:
+            return self.os.run(mct, until_mct=until_mct)
         return self.machine.run(mct, until_mct=until_mct, instructions=instructions, trace=trace)
 
     def step(self, trace=None) -> Stop:
@@ -108,9 +155,12 @@ class LGC:
             raise KeyError(f"unknown symbol {name_or_addr!r}")
         return int(name_or_addr)
 
-    def read(self, addr) -> int:
-        """The word at a 12-bit address or symbol (current banks)."""
-        return self.machine.read(self.address(addr))
+    def read(self, addr, offset: int = 0) -> int:
+        """The word at a symbol (+ offset) or a 12-bit address (current banks).  An erasable
+        symbol is read where it is (its own bank), whatever EB holds."""
+        if isinstance(addr, str) and addr in self.erasable:
+            return int(self.machine.mem[self.erasable[addr] + offset]) & 0o77777
+        return self.machine.read(self.address(addr) + offset)
 
     def write(self, addr, value: int) -> None:
         self.machine.write(self.address(addr), value)
@@ -133,6 +183,9 @@ class LGC:
     # --- reports ---------------------------------------------------------------------------
     def final_state(self) -> list[str]:
         return final_state_lines(self.machine)
+
+
+SYSTEM_SOURCE = Path(__file__).resolve().parents[1] / "programs" / "system" / "main.agc"
 
 
 def final_state_lines(m: Machine) -> list[str]:

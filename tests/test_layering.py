@@ -25,8 +25,14 @@ ALLOWED = {
     "devices": {"word", "layout", "devices"},
     # the assembler sits beside the files layer: it makes ropes, it never runs them
     "asm": {"word", "isa", "layout", "errors", "rope", "asm"},
+    # the native interpreter works on a machine it is handed (duck-typed): no cpu import
+    "interp": {"word", "isa", "layout", "jit", "interp"},
+    # the native operating layer drives the interpreter (CHANG2, alarms from ops)
+    "sched": {"word", "layout", "interp", "sched"},
+    # float references of the ops and programs: numpy only
+    "reference": {"reference", "word"},
     "system": {"word", "isa", "layout", "jit", "cpu", "rope", "snapshot", "errors", "demo",
-               "binsource"},
+               "binsource", "asm", "sched", "interp"},
 }
 
 

@@ -18,7 +18,7 @@ from ..layout import (
     CH77_TC_TRAP, CTRQ_CAP, DINC, EB, FB, FIXED_BANKS, L, MCDU, MINC, NEVER, PCDU, PINC, Q,
     Q_COUNT, Q_CTR, Q_DUE, Q_INTERVAL, Q_KIND, S_ALARM_ENABLE, S_CHECK_PARITY, S_CQ_DUE,
     S_CTR_CYCLES, S_DOWNLINK, S_DOWNRUPT_AT, S_EXTEND, S_GOJAMS, S_INDEX, S_INISR, S_INTEN,
-    S_LAST_RUPT, S_MCT, S_NEXT_TICK, S_NINSTR, S_NORUPT, S_NOTC, S_NW, S_OUT10,
+    S_ISR_MCT, S_ISR_START, S_LAST_RUPT, S_MCT, S_NEXT_TICK, S_NINSTR, S_NORUPT, S_NOTC, S_NW, S_OUT10,
     S_HIDDEN, S_PARITY_FAIL, S_RESTART_LAMP, S_RUPTLOCK, S_RUPTREQ, S_RUPTS_TAKEN, S_SCALER, S_STOP_CH,
     S_STOP_VAL, S_SUBST, S_TCTRAP, S_TRAP_SKIP, S_TRAPS_HAND, SHANC, SHINC, STOP_BUDGET,
     STOP_CHANNEL, STOP_INSTR, STOP_TRAP, TIME1, TIME2, TIME3, TIME4, TIME5, TIME6,
@@ -665,6 +665,7 @@ def run_k(mem, rom, parity, chan, st, ctrq, traps, watch, dout, target_mct, targ
                 st[S_SUBST] = 0
                 st[S_TRAP_SKIP] = 0
                 st[S_INISR] = 1
+                st[S_ISR_START] = st[S_MCT]
                 st[S_LAST_RUPT] = n
                 st[S_RUPTS_TAKEN] += 1
                 if pfail != 0:
@@ -833,6 +834,7 @@ def run_k(mem, rom, parity, chan, st, ctrq, traps, watch, dout, target_mct, targ
                         mem[Z] = (mem[ZRUPT] - 1) & M16
                         st[S_INISR] = 0
                         st[S_SUBST] = 1
+                        st[S_ISR_MCT] += st[S_MCT] + 2 - st[S_ISR_START]
                     elif k < 8:
                         st[S_INDEX] = oc_k(reg16_k(mem, k))
                     else:

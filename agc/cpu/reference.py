@@ -551,6 +551,7 @@ class _Cpu:
         self.mem[BRUPT] = word & M15
         self.mem[Z] = Lay.GOJAM_VECTOR + 4 * n if n else 0
         st[Lay.S_INISR] = 1
+        st[Lay.S_ISR_START] = st[Lay.S_MCT]
         st[Lay.S_EXTEND] = 0
         st[Lay.S_INDEX] = 0
         st[Lay.S_SUBST] = 0
@@ -874,6 +875,8 @@ class _Cpu:
         self.set_reg(Z, int(self.mem[ZRUPT]) - 1)
         self.s(Lay.S_SUBST, 1)
         self.s(Lay.S_INISR, 0)
+        st = self.st
+        st[Lay.S_ISR_MCT] += int(st[Lay.S_MCT]) + 2 - int(st[Lay.S_ISR_START])
 
     # Multiply and divide (REF §3) ----------------------------------------------------------------
     def op_mp(self, k: int) -> None:

@@ -1,0 +1,87 @@
+"""The operating layer, native: Executive, Waitlist, alarms and restarts, the display half of
+T4RUPT, and the interpreter, wired to a machine at the trap addresses of a rope that has the
+entry points of programs/system (docs/operating_layer.md).
+
+>>> from agc.system import LGC
+>>> lgc = LGC.system()                    # the project rope, assembled from programs/system
+>>> stop = lgc.run(seconds=1.0)
+>>> oct(lgc.read("FAILREG"))              # a cold start: the phase tables were not set up
+'0o1107'
+"""
+
+from __future__ import annotations
+
+from .. import layout as Lay
+from ..interp.dispatch import DANZIG, INTPRET3, NOIBNKSW, Interpreter
+from .display import Display
+from .executive import Executive
+from .restart import Restarts
+from .waitlist import Waitlist
+
+INTERP_ENTRIES = ("INTPRET", "INTPRET3", "DANZIG", "NOIBNKSW")
+
+
+def _full(addr12: int) -> int:
+    if 0o4000 <= addr12 < 0o6000:
+        return 2 * 0o2000 + addr12 - 0o4000
+    if 0o6000 <= addr12 < 0o10000:
+        return 3 * 0o2000 + addr12 - 0o6000
+    raise ValueError(f"service entry {addr12:o} is not in fixed-fixed memory")
+
+
+class OperatingLayer:
+    """The native services of one machine, keyed by the rope's symbols (12-bit addresses)."""
+
+    def __init__(self, machine, symbols: dict[str, int]):
+        self.m = machine
+        self.symbols = dict(symbols)
+        self.display = Display(machine, self.symbols)
+        self.restarts = Restarts(machine, self.symbols, display=self.display)
+        self.executive = Executive(machine, self.symbols, alarms=self.restarts)
+        self.waitlist = Waitlist(machine, self.symbols, alarms=self.restarts)
+        self.restarts.executive = self.executive
+        self.restarts.waitlist = self.waitlist
+        traps = {"INTPRET": self.symbols["INTPRET"], "INTPRET3": self.symbols["INTPRET"] + 3,
+                 "DANZIG": self.symbols["DANZIG"], "NOIBNKSW": self.symbols["NOIBNKSW"]}
+        self.interp = Interpreter(machine, traps, on_newjob=self.executive.chang2,
+                                  on_alarm=self.restarts.alarm,
+                                  on_abort=lambda code: self.restarts.poodoo(code),
+                                  catch_up=machine.catch_up)
+        self.executive.interp = self.interp
+        self.table: dict[int, object] = {}
+        kinds = {"INTPRET3": INTPRET3, "DANZIG": DANZIG, "NOIBNKSW": NOIBNKSW}
+        self.table[_full(traps["INTPRET"])] = self.interp.enter_intpret
+        for name in ("INTPRET3", "DANZIG", "NOIBNKSW"):
+            self.table[_full(traps[name])] = (lambda k: lambda budget: self.interp.enter(k, budget))(
+                kinds[name])
+        for svc in (self.executive, self.waitlist, self.restarts, self.display):
+            for name in svc.SERVICES:
+                if name in self.symbols:
+                    fn = getattr(svc, name)
+                    self.table[_full(self.symbols[name])] = (lambda f: lambda budget: f())(fn)
+        for full in self.table:
+            machine.set_trap(full)
+
+    def run(self, mct: int | None = None, *, until_mct: int | None = None):
+        """Run the machine with its native services for ``mct`` cycles (or until ``until_mct``);
+        returns the last Stop that no service took."""
+        m = self.m
+        target = until_mct if until_mct is not None else m.mct + int(mct)
+        stop = None
+        while m.mct < target:
+            stop = m.run(until_mct=target)
+            if stop.reason != Lay.STOP_TRAP:
+                return stop
+            fn = self.table.get(m.full_address(m.z))
+            if fn is None:
+                return stop
+            fn(target)
+        return stop if stop is not None else m.run(0) if False else stop
+
+    def duty_cycle(self, since_mct: int = 0, idle_at_since: int = 0) -> float:
+        """Share of MCTs outside the idle job since ``since_mct`` (idle MCTs then given)."""
+        span = self.m.mct - since_mct
+        if span <= 0:
+            return 0.0
+        idle = self.executive.idle_total() - idle_at_since
+        return 1.0 - idle / span

@@ -1,0 +1,209 @@
+"""The Waitlist, native (REF §8; Luminary099 WAITLIST.agc): up to 9 tasks on TIME3.
+
+State, in the flight layout: TIME3 = 16384 - (T1 - now) centiseconds; LST1 (E3,1400-1407) the
+deltas -(T(k+1) - T(k)) + 1; LST2 (E3,1410-1431) the tasks' 2CADRs, empty slots holding ENDTASK
+81.92 s apart.  WAITLIST/TWIDDLE/FIXDELAY/VARDELAY insert a task (a task due at the same time
+as one already listed goes after it); T3RUPT dispatches the first task with interrupts
+inhibited; TASKOVER dispatches the next if it is due already (RUPTAGN), else resumes the
+interrupted program.  Overflow: BAILOUT 1203; dt <= 0: POODOO 1204 (REF §8).
+"""
+
+from __future__ import annotations
+
+from .. import layout as Lay
+from ..word import from_int, to_int
+from . import cells as C
+from .base import M15, Service
+
+MAX_DT = 16250  # 162.5 s
+
+
+class Waitlist(Service):
+    SERVICES = ("WAITLIST", "TWIDDLE", "FIXDELAY", "VARDELAY", "LONGCALL", "T3RUPT",
+                "TASKOVER", "LONGCYCL")
+
+    def __init__(self, machine, symbols, alarms=None):
+        super().__init__(machine, symbols)
+        self.alarms = alarms
+
+    # --- the list as times ---------------------------------------------------------------------
+    def endtask(self) -> tuple[int, int]:
+        """The 2CADR of an empty slot's task (SVCT3, in fixed-fixed: BBCON 0)."""
+        return self.address("SVCT3"), 0
+
+    def clear(self) -> None:
+        """Fresh start: every slot ENDTASK, 81.92 s apart; TIME3 so the first is 81.92 s off."""
+        for i in range(C.WAIT_TASKS - 1):
+            self.set_e(C.LST1 + i, C.NEG1_2)
+        g, b = self.endtask()
+        for i in range(C.WAIT_TASKS):
+            self.set_e(C.LST2 + 2 * i, g)
+            self.set_e(C.LST2 + 2 * i + 1, b)
+        self.set_e(Lay.TIME3, C.NEG1_2 & 0o37777)  # 16384 - 8192
+
+    def _t1_from_now(self) -> int:
+        """T1 - now in centiseconds (negative or zero when T3RUPT is due already)."""
+        t3 = self.e(Lay.TIME3)
+        if t3 < 0o200:  # TIME3 has overflowed: C(TIME3) = now - T1
+            return -t3
+        return 0o40000 - t3
+
+    def tasks(self) -> list[tuple[int, int, int]]:
+        """The listed tasks as (due in cs from now, GENADR, BBCON), ENDTASK slots included."""
+        t = self._t1_from_now()
+        out = []
+        for i in range(C.WAIT_TASKS):
+            out.append((t, self.e(C.LST2 + 2 * i), self.e(C.LST2 + 2 * i + 1)))
+            if i < C.WAIT_TASKS - 1:
+                t += 1 - to_int(self.e(C.LST1 + i))
+        return out
+
+    def _insert(self, dt: int, genadr: int, bbcon: int, ret: int | None) -> bool:
+        """WAIT2: put the task dt cs from now into the list; False (1203) if it is full."""
+        if dt <= 0 or dt & 0o40000:
+            self.alarms.poodoo(0o1204, ret)
+            return False
+        lst = self.tasks()
+        n = 0
+        while n < C.WAIT_TASKS and lst[n][0] <= dt:
+            n += 1
+        self.charge(9 * n)
+        if n == C.WAIT_TASKS or lst[-1][1] != self.endtask()[0]:
+            self.alarms.bailout(0o1203, ret)
+            return False
+        lst.insert(n, (dt, genadr, bbcon))
+        lst.pop()
+        if n == 0:  # the new task is first: TIME3 := 1.0 - dt
+            self.set_e(Lay.TIME3, (0o40000 - dt) & M15)
+        for i in range(C.WAIT_TASKS - 1):
+            self.set_e(C.LST1 + i, from_int(1 - (lst[i + 1][0] - lst[i][0])))
+        for i, (_, g, b) in enumerate(lst):
+            self.set_e(C.LST2 + 2 * i, g)
+            self.set_e(C.LST2 + 2 * i + 1, b)
+        return True
+
+    # --- entry points ---------------------------------------------------------------------------
+    def WAITLIST(self) -> None:
+        """``CA dt; TC WAITLIST; 2CADR task``: returns to the word after the 2CADR."""
+        self.inhint()
+        q = self.q()
+        if self._insert(to_int(self.a15()), self.word(q), self.word(q + 1), q + 2):
+            self.charge(95)
+            self.goto(q + 2)
+
+    def TWIDDLE(self) -> None:
+        """``CA dt; TC TWIDDLE; ADRES task``: a task in the caller's banks."""
+        self.inhint()
+        q = self.q()
+        bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        if self._insert(to_int(self.a15()), self.word(q), bb, q + 1):
+            self.charge(100)
+            self.goto(q + 1)
+
+    def FIXDELAY(self) -> None:
+        """``TC FIXDELAY; DEC dt`` inside a task: the task goes on at the next word after dt."""
+        q = self.q()
+        bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        if self._insert(to_int(self.word(q)), q + 1, bb, None):
+            self.charge(100)
+            self.TASKOVER()
+
+    def VARDELAY(self) -> None:
+        """``CA dt; TC VARDELAY`` inside a task: the task goes on at Q after dt."""
+        q = self.q()
+        bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        if self._insert(to_int(self.a15()), q, bb, None):
+            self.charge(98)
+            self.TASKOVER()
+
+    def LONGCALL(self) -> None:
+        """``EXTEND; DCA dt; TC LONGCALL; 2CADR task``: dt (TIME2/TIME1 scale, cs) may exceed
+        162.5 s; the task is reached through LONGCYCL in steps of at most 16250 cs."""
+        self.inhint()
+        q = self.q()
+        dt = to_int(self.a15()) * 0o40000 + to_int(self.l15())
+        self.set_e(C.LONGCADR, self.word(q))
+        self.set_e(C.LONGCADR + 1, self.word(q + 1))
+        self.set_e(C.LONGEXIT, q + 2)
+        self.set_e(C.LONGEXIT + 1, int(self.mem[Lay.BB]))
+        self.charge(40)
+        if self._long_step(dt, q + 2):
+            self.goto(q + 2)
+
+    def _long_step(self, dt: int, ret) -> bool:
+        if dt <= MAX_DT:
+            self.set_e(C.LONGTIME, 0)
+            self.set_e(C.LONGTIME + 1, 0)
+            return self._insert(dt, self.e(C.LONGCADR), self.e(C.LONGCADR + 1), ret)
+        rest = dt - MAX_DT
+        self.set_e(C.LONGTIME, from_int(rest // 0o40000))
+        self.set_e(C.LONGTIME + 1, from_int(rest % 0o40000))
+        return self._insert(MAX_DT, self.address("LONGCYCL"), 0, ret)
+
+    def LONGCYCL(self) -> None:
+        """The LONGCALL task between steps."""
+        dt = to_int(self.e(C.LONGTIME)) * 0o40000 + to_int(self.e(C.LONGTIME + 1))
+        self.charge(30)
+        if self._long_step(dt, None):
+            self.TASKOVER()
+
+    def T3RUPT(self) -> None:
+        """From the T3RUPT lead-in (A = the interrupted BBANK): dispatch the first task."""
+        self.set_e(C.BANKRUPT, self.a15() | self.superbank_bits())
+        mem = self.mem
+        q = int(mem[Lay.Q])
+        mem[Lay.Q] = mem[Lay.QRUPT]
+        mem[Lay.QRUPT] = q
+        self.charge(7)
+        self._dispatch_first()
+
+    def _dispatch_first(self) -> None:
+        """T3RUPT2: move the lists up, re-arm TIME3, run the first task (interrupts off)."""
+        d = self.e(C.LST1)
+        for i in range(C.WAIT_TASKS - 2):
+            self.set_e(C.LST1 + i, self.e(C.LST1 + i + 1))
+        self.set_e(C.LST1 + C.WAIT_TASKS - 2, C.NEG1_2)
+        # TIME3 := TIME3 + d + POSMAX: an overflow means the next task is due already
+        t3 = to_int(self.e(Lay.TIME3)) + to_int(d) + 0o37777
+        if t3 > 0o37777:
+            self.set_e(Lay.TIME3, t3 - 0o40000)  # TS keeps the overflow-corrected sum
+            self.set_e(C.RUPTAGN, 1)
+        else:
+            self.set_e(Lay.TIME3, t3)
+            self.set_e(C.RUPTAGN, C.NEG0)
+        genadr, bbcon = self.e(C.LST2), self.e(C.LST2 + 1)
+        for i in range(C.WAIT_TASKS - 1):
+            self.set_e(C.LST2 + 2 * i, self.e(C.LST2 + 2 * i + 2))
+            self.set_e(C.LST2 + 2 * i + 1, self.e(C.LST2 + 2 * i + 3))
+        g, b = self.endtask()
+        self.set_e(C.LST2 + 16, g)
+        self.set_e(C.LST2 + 17, b)
+        self.charge(72)
+        self.dtcb(genadr, bbcon)
+
+    def TASKOVER(self) -> None:
+        """The end of a task: the next one if it is due, else back to the interrupted program."""
+        self.charge(3)
+        if self.e(C.RUPTAGN) == 1:
+            self.charge(4)
+            self._dispatch_first()
+            return
+        self.resume()
+
+    def resume(self) -> None:
+        """RESUME: Q, BBANK, A, L of the interrupted program back; RELINT; RESUME."""
+        mem = self.mem
+        br = self.e(C.BANKRUPT)
+        self.set_superbank(br)
+        q = int(mem[Lay.Q])
+        mem[Lay.Q] = mem[Lay.QRUPT]
+        mem[Lay.QRUPT] = q
+        self.set_bb(br)
+        a, l = self.a15(), self.l15()  # DXCH ARUPT
+        self.set_a(self.e(Lay.ARUPT))
+        self.set_l(self.e(Lay.LRUPT))
+        self.set_e(Lay.ARUPT, a)
+        self.set_e(Lay.LRUPT, l)
+        self.relint()
+        self.charge(12)
+        self.goto(self.address("RESUMEX"))

@@ -1,0 +1,117 @@
+# Filename:	erasable.agc
+# Purpose:	Registers, channels and the operating layer's erasable cells of the project
+#		rope, at the addresses Luminary099 gives them (ERASABLE_ASSIGNMENTS), so that
+#		snapshots, tools and the native services agree with the flight ropes.
+
+A		EQUALS	0
+L		EQUALS	1
+Q		EQUALS	2
+EBANK		EQUALS	3
+FBANK		EQUALS	4
+Z		EQUALS	5
+BBANK		EQUALS	6
+ZERO		EQUALS	7
+ARUPT		EQUALS	10
+LRUPT		EQUALS	11
+QRUPT		EQUALS	12
+ZRUPT		EQUALS	15
+BANKRUPT	EQUALS	16
+BRUPT		EQUALS	17
+CYR		EQUALS	20
+SR		EQUALS	21
+CYL		EQUALS	22
+EDOP		EQUALS	23
+TIME2		EQUALS	24
+TIME1		EQUALS	25
+TIME3		EQUALS	26
+TIME4		EQUALS	27
+TIME5		EQUALS	30
+TIME6		EQUALS	31
+
+OUT0		EQUALS	10		# channel 10: DSKY relay words
+DSALMOUT	EQUALS	11		# channel 11: lamps (bit 2 COMP ACTY)
+MNKEYIN		EQUALS	15		# channel 15: main DSKY key code
+SUPERBNK	EQUALS	7		# channel 7: superbank bits
+
+# The Executive (EXECUTIVE.agc): NEWJOB, the core sets (MPAC .. PRIORITY, 12 words each, core
+# set 0 = the running job), the VAC areas.
+		SETLOC	61
+EXECTEM1	ERASE
+EXECTEM2	ERASE
+NEWPRIO		ERASE
+LOCCTR		ERASE
+NEWLOC		ERASE	+1
+NEWJOB		EQUALS	67
+
+		SETLOC	74
+STATE		ERASE	+11		# 12 flagwords
+
+		SETLOC	115
+INTBIT15	ERASE
+ADDRWD		ERASE
+POLISH		ERASE
+FIXLOC		ERASE
+OVFIND		ERASE
+
+		SETLOC	130
+BUF		ERASE	+2
+
+		SETLOC	154
+MPAC		ERASE	+6		# @VEC 1 B-1  the multi-purpose accumulator (also DP and TP)
+MODE		ERASE			# +1 TP, +0 DP, -1 vector
+LOC		ERASE
+BANKSET		ERASE
+PUSHLOC		ERASE
+PRIORITY	ERASE
+CORESETS	ERASE	+83D		# core sets 1-7
+
+		SETLOC	320
+REDOCTR		ERASE			# @SP 1 B-14  restarts since the last fresh start
+
+		SETLOC	375
+FAILREG		ERASE	+2		# program alarm codes
+
+		SETLOC	400
+VAC1USE		ERASE
+VAC1		ERASE	+42D
+VAC2USE		ERASE
+VAC2		ERASE	+42D
+VAC3USE		ERASE
+VAC3		ERASE	+42D
+VAC4USE		ERASE
+VAC4		ERASE	+42D
+VAC5USE		ERASE
+VAC5		ERASE	+42D
+
+		SETLOC	734
+RUPTAGN		ERASE			# +1: another task is due now
+
+		SETLOC	752
+-PHASE1		ERASE			# restart groups: -PHASEn, PHASEn
+PHASE1		ERASE
+-PHASE2		ERASE
+PHASE2		ERASE
+-PHASE3		ERASE
+PHASE3		ERASE
+-PHASE4		ERASE
+PHASE4		ERASE
+-PHASE5		ERASE
+PHASE5		ERASE
+-PHASE6		ERASE
+PHASE6		ERASE
+
+		SETLOC	1011
+MODREG		ERASE			# the major mode (-0: none)
+		SETLOC	1023
+DSPTAB		ERASE	+11D		# relay words of rows 11..1, the lamp word
+
+		SETLOC	1147
+LONGCADR	ERASE	+1
+		SETLOC	1153
+LONGTIME	ERASE	+1
+
+		SETLOC	1400		# E3
+LST1		ERASE	+7		# waitlist time deltas
+LST2		ERASE	+17D		# waitlist task 2CADRs
+RSBBQ		ERASE	+1		# Q, BBANK at the last hardware restart
+LONGEXIT	ERASE	+1
