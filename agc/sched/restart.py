@@ -72,7 +72,8 @@ class Restarts(Service):
         self.inhint()
         self.alarm(code)
         self.log.append((self.m.mct, "software restart", code))
-        self._restart(hardware=False)
+        if self._phases_agree():  # ENEMA: GOPROG without REDOCTR and the hardware checks
+            self._restart(hardware=False)
 
     def poodoo(self, code: int, ret=None) -> None:
         """Alarm, then stop every group and go to P00."""
@@ -111,15 +112,20 @@ class Restarts(Service):
         self.set_e(C.REDOCTR, (self.e(C.REDOCTR) + 1) & M15)
         self.set_e(C.RSBBQ, int(self.mem[Lay.Q]) & M15)
         self.set_e(C.RSBBQ + 1, self.a15())
+        if self._phases_agree():
+            self.log.append((self.m.mct, "hardware restart", 0))
+            self._restart(hardware=True)
+
+    def _phases_agree(self) -> bool:
+        """GOPROG3: every -PHASEn must be NOT PHASEn, else alarm 1107 and a fresh start."""
         for g in range(1, C.RESTART_GROUPS + 1):
             p, mp = self.phase(g)
             if mp != (~p & M15):
                 self.log.append((self.m.mct, "phase table failure", g))
                 self.fresh_start(clear_failreg=False)
                 self.alarm(0o1107)
-                return
-        self.log.append((self.m.mct, "hardware restart", 0))
-        self._restart(hardware=True)
+                return False
+        return True
 
     def FRESHSTART(self) -> None:
         """V36 (SLAP1): a fresh start that also clears FAILREG."""
