@@ -10,7 +10,8 @@ ABS NORM, the short shifts SL1..SR4R and the general shifts SL SR SLR SRR (direc
 Each case: ``op``, ``mpac`` (7 words), ``mode``, ``ovfind`` (before), ``x`` (operand words,
 for addressed ops), ``n`` (shift count; for indexed shifts ``n`` is the count word and ``x1``
 the index register), and ``out``: the oracle's ``mpac``, ``mode``, ``ovfind``, ``mct``
-(TC INTPRET to after EXIT; the op alone costs mct - 58) and for NORM ``word`` (the word
+(TC INTPRET to after EXIT, recorded with the timer scaler stopped so that no counter cycle
+is stolen; the op alone costs mct - 58) and for NORM ``word`` (the word
 stored at X).  MPAC words the op does not use are random junk so that a routine that touches
 them shows; MPAC+2 is junk in DP mode too where the flight code reads it.
 """
@@ -26,6 +27,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+import tools.flight_oracle as flight_oracle  # noqa: E402
+from agc import layout as Lay  # noqa: E402
+from agc.cpu.machine import Machine  # noqa: E402
 from tools.flight_oracle import FlightInterpreter  # noqa: E402
 
 OUT = ROOT / "tests" / "interp" / "data" / "oracle_scalar.json.gz"
@@ -278,8 +282,49 @@ def indexed_cases(rng, count):
     return out
 
 
+# dividend, divisor (normalized, minor part negative) whose first correction step lands
+# exactly on the divisor (GENDDV's +DOWN with a zero difference), found by a search
+DDV_EXACT = [(0o27512, 0o77157, 0o31471, 0o71624), (0o17562, 0o52706, 0o25777, 0o46363),
+             (0o663, 0o5000, 0o20474, 0o74004), (0o12574, 0o27355, 0o32725, 0o55604),
+             (0o5213, 0o10770, 0o36635, 0o43562), (0o4001, 0o74471, 0o32051, 0o73321)]
+
+
+def crafted_cases(rng):
+    """Paths random operands rarely reach."""
+    out = []
+    for a0, a1, b0, b1 in DDV_EXACT:
+        for s in (False, True):
+            num, den = [a0, a1], [b0, b1]
+            if s:
+                num = [neg(w) for w in num]
+            out.append({"op": "DDV", "mpac": num + junk(rng)[:1] + junk(rng),
+                        "mode": 0, "ovfind": 0, "x": den})
+            out.append({"op": "BDDV", "mpac": den + junk(rng)[:1] + junk(rng),
+                        "mode": 1, "ovfind": 0, "x": num})
+    # a high-word overflow that the low word absorbs (true |sum| < 1): no OVFIND
+    for op in ("DAD", "DSU", "BDSU", "TAD"):
+        for _ in range(24):
+            h = rng.randrange(1, 0o37777)
+            lo_m = rng.randrange(1, 0o40000)
+            lo_x = rng.randrange(0, lo_m)
+            m = [h, neg(lo_m), rng.randrange(0o40000)]
+            x = [0o40000 - h, lo_x, rng.randrange(0o40000)]
+            if op in ("DSU", "BDSU"):
+                x = [neg(w) for w in x]
+            if rng.random() < 0.5:
+                m, x = [neg(w) for w in m], [neg(w) for w in x]
+            n = ADDRESSED[op]
+            out.append({"op": op, "mpac": m + junk(rng), "mode": mode(rng),
+                        "ovfind": ovf0(rng), "x": x[:n]})
+    # SIGN in vector MODE complements the whole vector
+    for _ in range(24):
+        out.append({"op": "SIGN", "mpac": acc(rng), "mode": 0o77776, "ovfind": 0,
+                    "x": operand(rng, 2)})
+    return out
+
+
 def make_cases(rng):
-    cases = []
+    cases = crafted_cases(rng)
     for op in ADDRESSED:
         if op in ("DDV", "BDDV"):
             cases += divide_cases(rng, op, 1500)
@@ -297,6 +342,17 @@ def make_cases(rng):
 
 
 # --- running --------------------------------------------------------------------------------
+class _NoScalerMachine(Machine):
+    """The oracle's machine with the 3200 Hz scaler stopped.  The timer counters TIME1/3/4/5
+    each steal a cycle every 10 ms (4 MCT per 853 1/3), at fixed times after power-up; the
+    contract's costs exclude them (interpreter_timing.md), so the recordings are made without
+    them.  Interrupts are off in the oracle, so nothing else changes."""
+
+    def power_up(self, **kw):
+        super().power_up(**kw)
+        self.st[Lay.S_NEXT_TICK] = Lay.NEVER
+
+
 def run_case(fi, case):
     op = case["op"]
     kw = dict(mpac=case["mpac"], mode=case["mode"], ovfind=case["ovfind"])
@@ -322,6 +378,7 @@ def run_case(fi, case):
 
 def main(argv):
     src = argv[1] if len(argv) > 1 else "/tmp/lum"
+    flight_oracle.Machine = _NoScalerMachine
     fi = FlightInterpreter(src)
     rng = random.Random(SEED)
     cases = make_cases(rng)

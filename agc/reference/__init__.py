@@ -1,0 +1,1 @@
+"""Floating-point reference models of what the AGC computes in fixed point."""
