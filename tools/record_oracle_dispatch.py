@@ -125,6 +125,28 @@ def cases(fi):
                 br = op.startswith("B") or op.endswith("GO")
                 lines = [op, "FLAG"] + (["L1", "DLOAD", "OPA"] + TWO if br else [])
                 add(lines, symbols=dict(S, FLAG=flag), cells=cells(), flags={3: st, 0: st})
+    # arithmetic ops in context: pairs, work-area / fixed / indexed operands, pops, shifts
+    for op in ("DAD", "DSU", "BDSU", "DMP", "DMPR", "DDV", "BDDV", "SIGN"):
+        add(["DLOAD " + op, "OPA", "OPB"], symbols=S, cells=cells())
+        add(["DLOAD", "OPA", op, "20D"], symbols=S, cells=cells(), vac={20: 0o3000, 21: 0o77})
+        if op != "SIGN":  # SIGN's routine is in a switched bank: a fixed operand derails it
+            add(["DLOAD", "OPA", op, "KON", "GOTO", "FIN", "@KON OCT 04000", "OCT 00033",
+                 "@FIN DLOAD", "OPB"], symbols=S, cells=cells())
+        add(["AXT,1", "2", "DLOAD", "OPA", op + "*", "OPB,1"], symbols=S, cells=cells())
+        add(["AXT,2", "4", "DLOAD", "OPA", op + "*", "OPB,2"], symbols=S, cells=cells())
+        add(["DLOAD PDDL", "OPB", "OPA", op], symbols=S, cells=cells(), pushloc=2)
+    add(["TLOAD TAD", "OPA", "OPB"], symbols=S, cells=cells())
+    add(["TLOAD PUSH", "OPB", "TLOAD TAD", "OPA"], symbols=S, cells=cells())
+    for sh in ("SL", "SR", "SLR", "SRR"):
+        for n in (0, 1, 3, 14, 15, 29):
+            add(["DLOAD " + sh, "OPB", f"{n}D"], symbols=S, cells=cells())
+        add(["AXT,1", "7", "DLOAD", "OPB", sh + "*", "3,1"], symbols=S, cells=cells())
+        add(["AXT,2", "2", "DLOAD", "OPB", sh + "*", "5,2"], symbols=S, cells=cells())
+    for sh in ("SL1", "SR2", "SL3R", "SR4R"):
+        add(["DLOAD " + sh, "OPA"], symbols=S, cells=cells())
+        add([f"{sh} DAD", "OPB"], symbols=S, cells=cells(), mpac=[0o1234, 0o4321, 0o777, 0, 0, 0, 0])
+    add(["TLOAD NORM", "OPB", "CNT"], symbols=S, cells=cells(), read={"c": [0o1120, 1]})
+    add(["DLOAD DSQ", "OPA", "ROUND DCOMP"], symbols=S, cells=cells())
     return c
 
 

@@ -141,7 +141,14 @@ class Interpreter:
             rom = self.m.rom
             return [int(rom[(i + k) % Lay.FIXED_WORDS]) for k in range(n)]
         mem = self.m.mem
-        return [int(mem[(i + k) & 0o3777]) & M15 for k in range(n)]
+        f = self.fixloc
+        vac = self.ctx.vac
+        out = []
+        for k in range(n):
+            j = (i + k) & 0o3777
+            # the job's VAC area lives in the context while the interpreter runs
+            out.append(vac[j - f] if f <= j < f + C.VAC_WORDS else int(mem[j]) & M15)
+        return out
 
     def _write(self, flat: int, words) -> None:
         mem = self.m.mem
@@ -408,8 +415,13 @@ class Interpreter:
         if name == "NORM":
             word = self.ops["NORM"](c)
             self._store_flat(where, [word])
+            self._charge(c.cost)
+            c.cost = 0
             return DANZIG
         if name == "GSHIFT":
+            # the shift routines' costs include the count word's own (fixed-bank) address path:
+            # take the operand-kind term back, keep the index's (INDEX path, X1 +20, X2 +23)
+            self._charge(-delta + (0 if not code & 2 else (20 if delta in (17, 7, 23) else 23)))
             return self._general_shift(where, v)
         if name in ("CGOTO", "CCALL"):
             return self._computed(name, where)
@@ -621,11 +633,9 @@ class Interpreter:
         """SL/SR/SLR/SRR/VSL/VSR: the count, direction and rounding come from the address word
         (bits 1-7 count, 8 pseudo-sign, 9 right, 10 round; INTERPRETER.agc GENSHIFT)."""
         c = self.ctx
-        kind, i = where
-        # the subaddress the address decoding left in ADDRWD carries the fields in its low bits
-        sub = (i % 0o2000) if kind == "F" else 0
-        if v is not None and kind != "F":
-            sub = v
+        # the address value (after indexing) carries the fields in its low bits, as the
+        # subaddress left in ADDRWD does
+        sub = v & 0o1777
         count7 = sub & 0o177
         right = bool(sub & 0o400)
         rounded = bool(sub & 0o1000)
@@ -635,10 +645,11 @@ class Interpreter:
             n, left = count7, not right
         else:
             n, left = 0o200 - count7, right
+        reversed_ = count7 != 0 and not sub & 0o200
         if c.mode == MODE_VECTOR:
-            self.ops["VGSHIFT"](c, left, n)
+            self.ops["VGSHIFT"](c, left, n, reversed_)
         else:
-            self.ops["GSHIFT"](c, left, rounded, n)
+            self.ops["GSHIFT"](c, left, rounded, n, reversed_)
         self._charge(c.cost)
         c.cost = 0
         return DANZIG
@@ -866,12 +877,11 @@ class _Exit(Exception):
 
 def default_ops() -> dict:
     """The arithmetic routines, by op name (scalar, vector and trig modules)."""
-    ops = {}
-    try:
-        from . import scalar
-        ops.update(getattr(scalar, "OPS", {}))
-    except ImportError:
-        pass
+    from . import scalar
+
+    ops = dict(scalar.OPS)
+    ops["SHORT"] = scalar.short_shift
+    ops["GSHIFT"] = scalar.general_shift
     try:
         from . import vector
         ops.update(getattr(vector, "OPS", {}))
