@@ -5,6 +5,7 @@ which needs the Luminary099 source) and writes ``tests/interp/data/oracle_trig.j
 the recording ``tests/interp/test_trig.py`` checks ``agc.interp.trig`` against.
 
     python tools/record_oracle_trig.py [/path/to/Luminary099] [--out FILE]
+    python tools/record_oracle_trig.py --measure N     # error vs the float reference
 
 Each case is one unary op alone between ``TC INTPRET`` and ``EXIT``, started from the
 given MPAC (7 words), MODE and OVFIND.  Recorded: the end (``DONE`` or the abort entry),
@@ -223,11 +224,80 @@ def record(fi: FlightInterpreter, case: dict) -> dict:
     return out
 
 
+# --- the algorithm's error against the float reference (agc.reference.interp_trig) ------
+def _measure_args(op, rng, n):
+    """Argument words (7) and MODE: any word pairs, agreeing-sign values, SQRT TP values."""
+    from agc.reference.interp_trig import DOMAIN, LSB
+
+    out = []
+    for i in range(n):
+        kind = i % 4
+        if op == "SQRT" and kind == 3:        # TP argument, log-uniform magnitude
+            v = min(int(2.0 ** rng.uniform(0, 42)), (1 << 42) - 1)
+            out.append((list(tp_of(v)) + [0] * 4, 1))
+            continue
+        if kind == 2:                         # signs agreeing, uniform over the domain
+            lo_v, hi_v = DOMAIN[op]
+            v = int(rng.uniform(lo_v, hi_v) / LSB)
+            w = list(dp_of(max(min(v, (1 << 28) - 1), -(1 << 28) + 1)))
+        else:                                 # any pair of words
+            w = [rword(rng), rword(rng)]
+            if op in ("ASIN", "ACOS") and kind == 1:
+                w[0] = rng.choice([rng.randrange(0o20001), M15 - rng.randrange(0o20001)])
+        out.append((w + [0] * 5, 0))
+    return out
+
+
+def measure_errors(n=300_000, seed=1):
+    """Run agc.interp.trig on n arguments per op against the float reference: the error of
+    the DP result in LSB of 2^-28 (worst, median, 99th percentile) and the worst relative
+    error where the result's magnitude is at least 1/16."""
+    from agc.interp import trig
+    from agc.interp.context import OpContext
+    from agc.reference import interp_trig as R
+    from agc.word import dp_to_int, tp_to_int
+
+    rng = random.Random(seed)
+    stats = {}
+    for op, fn in trig.OPS.items():
+        errs, rel, worst_at = [], 0.0, None
+        lo_d, hi_d = R.DOMAIN[op]
+        for words, mode in _measure_args(op, rng, n):
+            x = (tp_to_int(*words[:3]) * 2.0 ** -42) if mode else dp_to_int(*words[:2]) * R.LSB
+            if not lo_d <= x < hi_d or (op in ("ASIN", "ACOS") and x > 0.5):
+                continue
+            c = OpContext(mpac=words, mode=mode)
+            fn(c)
+            y = dp_to_int(c.mpac[0], c.mpac[1]) * R.LSB
+            r = float(R.REFERENCE[op](x))
+            e = abs(y - r) / R.LSB
+            errs.append(e)
+            if worst_at is None or e > worst_at[0]:
+                worst_at = (e, [oct(w) for w in words[:3]], mode)
+            if abs(r) >= 2.0 ** -4:
+                rel = max(rel, abs(y - r) / abs(r))
+        errs.sort()
+        stats[op] = {"worst": errs[-1], "median": errs[len(errs) // 2],
+                     "p99": errs[int(len(errs) * 0.99)], "relative": rel, "at": worst_at[1:],
+                     "n": len(errs)}
+    return stats
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("source", nargs="?", default="/tmp/lum", help="Luminary099 source directory")
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--measure", type=int, metavar="N",
+                    help="instead, measure agc.interp.trig's error on N arguments per op")
     args = ap.parse_args(argv)
+    if args.measure:
+        from agc.reference.interp_trig import ERROR_BOUND_LSB
+
+        for op, st in measure_errors(args.measure).items():
+            print(f"{op:5} n={st['n']} worst {st['worst']:.2f} LSB at {st['at']}  median "
+                  f"{st['median']:.2f}  p99 {st['p99']:.2f}  relative {st['relative']:.2g}"
+                  f"  (bound {ERROR_BOUND_LSB[op]})")
+        return
     fi = FlightInterpreter(args.source)
     items = build(random.Random(SEED))
     recs = [record(fi, c) for c in items]
@@ -235,8 +305,9 @@ def main(argv=None):
             "cost": "op cost = mct - 58 - stolen", "cases": recs}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    with gzip.open(out, "wt") as f:
-        json.dump(data, f, separators=(",", ":"))
+    text = json.dumps(data, separators=(",", ":")).encode()
+    with open(out, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) as f:
+        f.write(text)  # mtime 0: the same cases give the same bytes
     counts = {}
     for r in recs:
         counts[r["op"]] = counts.get(r["op"], 0) + 1
