@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from pathlib import Path
 
 from . import layout as Lay
 from .errors import AgcError
@@ -71,12 +72,40 @@ def _make_lgc(rope: str | None, engine: str, alarms: bool):
     mask = Lay.ALARM_ALL if alarms else 0
     if rope is None:
         return LGC.demo(engine=engine, alarms=mask)
+    if str(rope).lower().endswith(".agc"):
+        return _system_lgc(rope, engine, mask)
     return LGC(rope, engine=engine, alarms=mask)
 
 
+def _system_lgc(source, engine: str, mask: int):
+    """An LGC on a rope assembled from source, with the native operating layer."""
+    from .asm import assemble
+    from .system import LGC
+
+    asm = assemble(source)
+    if not asm.ok:
+        d = asm.errors[0]
+        raise AgcError(str(d))
+    return LGC.from_assembly(asm, engine=engine, alarms=mask)
+
+
+SYSTEM_DEMO_PAD = Path(__file__).resolve().parents[1] / "erasable_loads" / "system_demo.toml"
+
+
 def cmd_run(args) -> int:
-    lgc = _make_lgc(args.rope, args.engine, not args.no_alarms)
-    demo = args.rope is None
+    from .system import SYSTEM_SOURCE
+
+    system = args.rope is None and not args.demo
+    rope = str(SYSTEM_SOURCE) if system else args.rope
+    lgc = _make_lgc(rope, args.engine, not args.no_alarms)
+    pad = args.pad
+    if system and pad is None:
+        pad = str(SYSTEM_DEMO_PAD)
+    if pad is not None:
+        if lgc.os is None:
+            raise AgcError("--pad needs a rope assembled from source (.agc)")
+        lgc.load_pad(pad)
+    demo = args.rope is None and args.demo
     total = round(args.seconds * Lay.MCT_PER_SECOND)
     if demo:
         # A stand-in accelerometer: 100 PIPAX pulses a second (one every 853 MCT), and the
@@ -114,6 +143,13 @@ def cmd_run(args) -> int:
         print(f"  TIME1    = {lgc.read('TIME1'):6d}  centiseconds")
         print(f"  channel 11 = {m.read_channel(0o11):05o} (COMP ACTY), channel 10 PROG row = "
               f"{m.relay_rows()[0o13]:05o}")
+    if lgc.os is not None:
+        from .sched.introspect import report
+
+        print(report(lgc))
+        print(f"interpretive ops run natively: {lgc.os.interp.ops_done}")
+        if "CYCLES" in lgc.symbols:
+            print(f"demo cycle: {lgc.read('CYCLES')} major cycles done (one every 2 s)")
     return 0
 
 
@@ -274,8 +310,12 @@ def cmd_dsky(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="agc", description="Apollo LM Guidance Computer emulator")
     sub = p.add_subparsers(dest="cmd")
-    r = sub.add_parser("run", help="run a rope (default: the built-in demo rope) and report")
-    r.add_argument("rope", nargs="?", help="rope image (.bin); default: the demo rope")
+    r = sub.add_parser("run", help="run a rope (default: the project rope's demo cycle) and report")
+    r.add_argument("rope", nargs="?", help="rope image (.bin/.binsource) or AGC source (.agc, "
+                   "run with the native operating layer); default: programs/system/main.agc "
+                   "with erasable_loads/system_demo.toml")
+    r.add_argument("--demo", action="store_true", help="the hand-encoded demonstration rope")
+    r.add_argument("--pad", help="pad load (TOML) to apply before running (.agc ropes)")
     r.add_argument("--seconds", type=float, default=10.0, help="LGC seconds to run (default 10)")
     r.add_argument("--engine", choices=("kernel", "reference"), default="kernel")
     r.add_argument("--no-alarms", action="store_true", help="disable the hardware restart alarms")

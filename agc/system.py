@@ -71,6 +71,7 @@ class LGC:
         lgc = cls(**kw)
         asm.rope.install(lgc.machine)
         lgc.rope_path = "<assembled>"
+        lgc.typed_symbols = asm.symbols
         for name, sym in asm.symbols.items():
             if sym.value is None:
                 continue
@@ -109,6 +110,15 @@ class LGC:
                 rope = load_rope(rope, check_parity=check_parity)
         rope.install(self.machine, check_parity=check_parity)
         self.rope_path = str(rope.path) if rope.path else None
+
+    def load_pad(self, path) -> int:
+        """Apply a pad load (TOML, docs/padload.md) by the rope's typed symbols."""
+        from .padload import load_pad
+
+        syms = getattr(self, "typed_symbols", None)
+        if syms is None:
+            raise ValueError("pad loads need the rope's symbol table (an assembled rope)")
+        return load_pad(path, syms, self.machine)
 
     def save_snapshot(self, path) -> None:
         from .snapshot import save_snapshot

@@ -15,7 +15,7 @@ def run_cli(*args, capsys):
 
 
 def test_run_demo_reports(capsys):
-    code, out, err = run_cli("run", "--seconds", "2", capsys=capsys)
+    code, out, err = run_cli("run", "--demo", "--seconds", "2", capsys=capsys)
     assert code == 0, err
     assert "T3CNT" in out and "hardware restarts" in out
     # 2 s of LGC time: T3RUPT at 15 ms then every 20 ms -> 100 of them

@@ -32,7 +32,7 @@ ALLOWED = {
     # float references of the ops and programs: numpy only
     "reference": {"reference", "word"},
     "system": {"word", "isa", "layout", "jit", "cpu", "rope", "snapshot", "errors", "demo",
-               "binsource", "asm", "sched", "interp"},
+               "binsource", "asm", "sched", "interp", "padload"},
 }
 
 

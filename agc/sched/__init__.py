@@ -44,7 +44,7 @@ class OperatingLayer:
         traps = {"INTPRET": self.symbols["INTPRET"], "INTPRET3": self.symbols["INTPRET"] + 3,
                  "DANZIG": self.symbols["DANZIG"], "NOIBNKSW": self.symbols["NOIBNKSW"]}
         self.interp = Interpreter(machine, traps, on_newjob=self.executive.chang2,
-                                  on_alarm=self.restarts.alarm,
+                                  on_alarm=lambda code: self.restarts.alarm(code, charge=False),
                                   on_abort=lambda code: self.restarts.poodoo(code),
                                   catch_up=machine.catch_up)
         self.executive.interp = self.interp

@@ -36,8 +36,9 @@ class Restarts(Service):
         self.log: list[tuple[int, str, int]] = []   # (MCT, what, code): alarms and restarts
 
     # --- alarms ---------------------------------------------------------------------------------
-    def alarm(self, code: int) -> None:
-        """Record a program alarm (FAILREG, PROG lamp)."""
+    def alarm(self, code: int, *, charge: bool = True) -> None:
+        """Record a program alarm (FAILREG, PROG lamp).  ``charge=False`` when the caller has
+        counted the ALARM routine's MCTs already (the interpreter's ops do)."""
         code &= M15
         self.log.append((self.m.mct, "alarm", code))
         if self.e(C.FAILREG) == 0:
@@ -50,7 +51,8 @@ class Restarts(Service):
             self.set_e(C.FAILREG + 2, code)
         else:
             self.set_e(C.FAILREG + 2, code | 0o40000)
-        self.charge(30)
+        if charge:
+            self.charge(30)
 
     def ALARM(self) -> None:
         q = self.q()

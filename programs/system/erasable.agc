@@ -56,6 +56,15 @@ OVFIND		ERASE
 		SETLOC	130
 BUF		ERASE	+2
 
+# cells of the job's VAC area, relative to FIXLOC (INTERPRETER.agc)
+LVSQUARE	=	34D
+LV		=	36D
+X1		=	38D
+X2		=	39D
+S1		=	40D
+S2		=	41D
+QPRET		=	42D
+
 		SETLOC	154
 MPAC		ERASE	+6		# @VEC 1 B-1  the multi-purpose accumulator (also DP and TP)
 MODE		ERASE			# +1 TP, +0 DP, -1 vector

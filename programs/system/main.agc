@@ -1,13 +1,7 @@
 # Filename:	main.agc
-# Purpose:	The project rope as it stands: the operating layer and P00, no flight programs
-#		yet.  `agc asm programs/system/main.agc -o system.bin`.
+# Purpose:	The project rope as it stands: the operating layer (system.agc), P00, and the
+#		demonstration 2-second cycle (cycle.agc) until flight programs exist.
+#		`agc asm programs/system/main.agc -o system.bin`; `agc run` assembles and runs it.
 
 $system.agc
-
-		SETLOC	4400
-RESTARTTAB	OCT	0		# no restart groups are used yet
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
+$cycle.agc
