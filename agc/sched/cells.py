@@ -23,7 +23,7 @@ LST2 = 0o1410      # E3,1410: 9 task 2CADRs
 WAIT_TASKS = 9
 RUPTAGN = 0o734    # +1: another task is due now; -0: none
 BANKRUPT = 0o16    # BBANK (with the superbank bits) of the interrupted program
-NEG1_2 = 0o60000   # -1/2: the 81.92 s delta of an empty slot
+NEG1_2 = 0o57777   # NEG1/2 (-8192): an empty slot 81.93 s after the one before
 LONGCADR, LONGTIME, LONGEXIT = 0o1147, 0o1153, 0o1434
 
 # --- restarts and alarms --------------------------------------------------------------------

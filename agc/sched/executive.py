@@ -8,7 +8,8 @@ while asleep; VACnUSE holds its own address when free and 0 when taken; NEWJOB =
 waiting higher-priority job, +0 none, -0 idling.  So a snapshot or :func:`agc.sched.introspect`
 reads exactly what the flight Executive would leave.
 
-Costs are the flight routines' instruction counts (docs/operating_layer.md).
+Costs are those measured on Luminary099's own routines (tools/measure_sched_costs.py,
+docs/operating_layer.md), less the calling TC the CPU has charged already.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from . import cells as C
 from .base import M15, Service
 
 COMP_ACTY = 0o2  # channel 11 bit 2
-CHANJOB_MCT = 110
+CHANJOB_MCT = 103  # measured on Luminary099 (tools/measure_sched_costs.py)
 
 
 def cs(k: int, off: int) -> int:
@@ -60,25 +61,25 @@ class Executive(Service):
         self.inhint()
         q = self.q()
         newprio = (self.a15() + C.FAKEPRET) & M15
-        self._enter(newprio, self.word(q), self.word(q + 1), q + 2, 21)
+        self._enter(newprio, self.word(q), self.word(q + 1), q + 2, 72)
 
     def FINDVAC(self) -> None:
         """``CAF prio; TC FINDVAC; 2CADR job``: a job with a VAC area (interpretive jobs)."""
         self.inhint()
         q = self.q()
-        self._findvac(self.a15(), self.word(q), self.word(q + 1), q + 2, 17)
+        self._findvac(self.a15(), self.word(q), self.word(q + 1), q + 2, 83)
 
     def SPVAC(self) -> None:
         """FINDVAC with the priority already in NEWPRIO and the 2CADR in A, L; returns to Q."""
-        self._findvac(self.e(C.NEWPRIO), self.a15(), self.l15(), self.q(), 12)
+        self._findvac(self.e(C.NEWPRIO), self.a15(), self.l15(), self.q(), 78)  # not measured
 
     def _findvac(self, prio, genadr, bbcon, ret, cost) -> None:
         for n in range(1, C.VAC_AREAS + 1):
-            cost += 4
             if self.e(vacuse(n)) not in (0, C.NEG0):
                 self.set_e(vacuse(n), 0)
-                self._enter((prio + vacuse(n) + 1) & M15, genadr, bbcon, ret, cost + 8)
+                self._enter((prio + vacuse(n) + 1) & M15, genadr, bbcon, ret, cost)
                 return
+            cost += 2  # measured: 2 MCT a VAC area taken before the free one
         self.charge(cost)
         self.alarms.bailout(0o1201, ret)
 
@@ -87,11 +88,10 @@ class Executive(Service):
         self.set_e(C.NEWPRIO, newprio)
         self.set_e(C.NEWLOC, genadr)
         self.set_e(C.NEWLOC + 1, bbcon)
-        cost += 6
         for k in range(C.CORE_SETS):
             if self.e(cs(k, C.CS_PRIORITY)) == C.NEG0:
                 break
-            cost += 14
+            cost += 14  # measured: 14 MCT a taken core set
         else:
             self.charge(cost)
             self.alarms.bailout(0o1202, ret)
@@ -99,7 +99,6 @@ class Executive(Service):
         self.set_e(C.LOCCTR, C.CORE_SET_WORDS * k)
         self.set_e(cs(k, C.CS_PRIORITY), newprio)
         self.set_e(cs(k, C.CS_PUSHLOC), newprio & 0o777)
-        cost += 13
         newjob = self.e(C.NEWJOB)
         if k == 0:  # nothing was running: the job goes straight into core set 0
             self.set_e(C.OVFIND, 0)
@@ -108,7 +107,7 @@ class Executive(Service):
                 self.set_e(C.NEWJOB, 0)
                 self.set_e(cs(0, C.CS_LOC), genadr)
                 self.set_e(cs(0, C.CS_BANKSET), bbcon)
-                self.charge(cost + 20)
+                self.charge(cost if ret is not None else 0)
                 if ret is not None:
                     self.goto(ret)
                 return
@@ -120,8 +119,8 @@ class Executive(Service):
         highest = self.e(C.CORE_SET_0 + ref + C.CS_PRIORITY)
         if _signed(newprio) - _signed(highest) > 0:
             self.set_e(C.NEWJOB, C.CORE_SET_WORDS * k)
-            cost += 4
-        self.charge(cost + 26)
+            cost += 6
+        self.charge(cost if ret is not None else 0)
         if ret is not None:
             self.goto(ret)
 
@@ -142,17 +141,19 @@ class Executive(Service):
 
     def chang2(self) -> None:
         """From the interpreter's NEWJOB poll: suspend the interpretive job (LOC negated)."""
-        self.charge(6)
+        self.charge(11)  # DANZIG's poll (9, charged by the interpreter's tail) + CHANG2 to CHANJOB
         self._chanjob(~self.e(C.LOC) & M15, self.e(C.BANKSET) | self.superbank_bits())
 
     def _chanjob(self, loc, bankset) -> None:
         """CHANJOB: swap core set 0 with NEWJOB's core set and dispatch the new job."""
         self.inhint()
         k = self.e(C.NEWJOB) // C.CORE_SET_WORDS
+        cost = CHANJOB_MCT
         self.set_e(C.LOC, loc)
-        self.set_e(C.BANKSET, bankset)
+        self.set_e(C.BANKSET, bankset | self.superbank_bits())  # ROR SUPERBNK
         if self.e(C.OVFIND) != 0:  # OVFIND travels as the sign of the saved PUSHLOC
             self.set_e(C.PUSHLOC, ~self.e(C.PUSHLOC) & M15)
+            cost += 5
         self.set_e(C.OVFIND, 0)
         for off in range(C.CORE_SET_WORDS):
             a, b = cs(0, off), cs(k, off)
@@ -165,8 +166,9 @@ class Executive(Service):
         if pl & 0o40000:
             self.set_e(C.PUSHLOC, ~pl & M15)
             self.set_e(C.OVFIND, 1)
+            cost += 5
         self.set_e(C.NEWJOB, 0)
-        self.charge(CHANJOB_MCT)
+        self.charge(cost)
         self._dispatch()
 
     def _dispatch(self) -> None:
@@ -179,7 +181,7 @@ class Executive(Service):
             self.set_e(C.LOC, (~loc & M15) + 1)
             self.set_bb(bankset)
             self.set_superbank(bankset)
-            self.charge(3)
+            self.charge(6)  # COM; AD ONE; TS LOC; TCF INTRSM; LXCH BBANK; TCF INTPRET +3
             self.goto(self.address("INTPRET") + 3)
         else:
             self.dtcb(loc, bankset)
@@ -190,7 +192,7 @@ class Executive(Service):
         self.set_e(C.LOC, self.a15())
         self.set_e(C.PRIORITY, ~self.e(C.PRIORITY) & M15)
         self.set_e(C.BANKSET, (int(self.mem[Lay.BB]) & 0o7) | self.superbank_bits())
-        self.charge(14)
+        self.charge(43)
         self._scan(C.NEG0, prioch=False)
 
     def JOBWAKE(self) -> None:
@@ -199,15 +201,17 @@ class Executive(Service):
         self.inhint()
         cadr = self.a15()
         ret = self.q()
-        cost = 15
+        # measured: 88 + 14 a core set passed + 10 a non-matching sleeper - 1 a free set
+        # (+6 when NEWJOB is set); not found 144 + 10 per sleeper - 1 per free set
+        cost = 88
         for k in range(C.CORE_SETS):
             p = self.e(cs(k, C.CS_PRIORITY))
-            cost += 8
             if p & 0o40000 and p != C.NEG0 and self.e(cs(k, C.CS_LOC)) == cadr:
                 break
+            cost += 14 + (10 if (p & 0o40000 and p != C.NEG0) else 0) - (1 if p == C.NEG0 else 0)
         else:
             self.set_e(C.LOCCTR, ~1 & M15)
-            self.charge(cost + 5)
+            self.charge(cost - 14 * C.CORE_SETS + 56)
             self.goto(ret)
             return
         newprio = ~p & M15
@@ -217,14 +221,13 @@ class Executive(Service):
         genadr = (cadr & 0o1777) + 0o2000 if cadr >= 0o2000 else cadr
         bbcon = ((cadr & 0o76000) + self.e(cs(k, C.CS_BANKSET))) & M15 if cadr >= 0o4000 else \
             self.e(cs(k, C.CS_BANKSET))
-        cost += 18
         newjob = self.e(C.NEWJOB)
         if k == 0:
             if newjob == C.NEG0:
                 self.set_e(C.NEWJOB, 0)
                 self.set_e(C.LOC, genadr)
                 self.set_e(C.BANKSET, bbcon)
-            self.charge(cost + 10)
+            self.charge(83)
             self.goto(ret)
             return
         self.set_e(cs(k, C.CS_LOC), genadr)
@@ -232,7 +235,8 @@ class Executive(Service):
         ref = 0 if newjob in (0, C.NEG0) else newjob
         if _signed(newprio) - _signed(self.e(C.CORE_SET_0 + ref + C.CS_PRIORITY)) > 0:
             self.set_e(C.NEWJOB, C.CORE_SET_WORDS * k)
-        self.charge(cost + 20)
+            cost += 6
+        self.charge(cost)
         self.goto(ret)
 
     def PRIOCHNG(self) -> None:
@@ -245,7 +249,7 @@ class Executive(Service):
         self.set_e(C.LOC, ret)
         newp = ((self.e(C.PRIORITY) & 0o777) + self.a15()) & M15
         self.set_e(C.PRIORITY, newp)
-        self.charge(16)
+        self.charge(49)
         self._scan(~newp & M15, prioch=True)
 
     def ENDOFJOB(self) -> None:
@@ -254,39 +258,46 @@ class Executive(Service):
         old = self.e(C.PRIORITY)
         self.set_e(C.PRIORITY, C.NEG0)
         vac = old & 0o777
+        cost = 39
         if vac > C.FAKEPRET:  # a VAC job: VACnUSE := its own address (free)
             self.set_e(vac - 1, vac - 1)
-        self.charge(16)
+            cost += 7
+        self.charge(cost)
         self._scan(C.NEG0, prioch=False)
 
     def _scan(self, minus_high: int, prioch: bool) -> None:
-        """EJSCAN: the highest active priority among core sets 1-7; then change to it, keep the
-        job (PRIOCHNG, still highest) or idle."""
+        """EJSCAN: the highest active priority among core sets 1-7 (the first of equals); then
+        change to it, keep the job (PRIOCHNG, still highest) or idle.  Measured: a free core set
+        costs 0, a sleeping one 1, an active one 11, a new highest 7 more, a tie 1 less."""
         high = _signed(~minus_high & M15) if minus_high != C.NEG0 else None
         found = None
         cost = 0
         for k in range(1, C.CORE_SETS):
             p = self.e(cs(k, C.CS_PRIORITY))
-            cost += 6
-            if p & 0o40000 or p == 0:  # free (-0) or asleep (negative)
+            if p == C.NEG0:
                 continue
+            if p & 0o40000:  # asleep
+                cost += 1
+                continue
+            cost += 11
             if high is None or _signed(p) - high > 0:
                 high = _signed(p)
                 found = k
-                cost += 6
-        self.charge(cost + 6)
+                cost += 7
+            elif _signed(p) == high:
+                cost -= 1
+        self.charge(cost)
         if found is None:
-            if prioch:  # still the highest: go on (ENDPRCHG -1 puts OVFIND in NEWJOB)
-                self.set_e(C.NEWJOB, self.e(C.OVFIND))
-                self.set_e(C.OVFIND, 0)
-                self.charge(6)
+            if prioch:  # still the highest: go on (ENDPRCHG)
+                self.set_e(C.NEWJOB, 0)
+                self.charge(15)
                 self._dispatch()
                 return
             if high is None:
                 self.DUMMYJOB()
                 return
         self.set_e(C.NEWJOB, C.CORE_SET_WORDS * found)
-        self.charge(6)
+        self.charge(16)
         self._chanjob(self.e(C.LOC), self.e(C.BANKSET))
 
     # --- idling -----------------------------------------------------------------------------
@@ -295,7 +306,7 @@ class Executive(Service):
         self.set_e(C.NEWJOB, C.NEG0)
         self.relint()
         self.m.chan[0o11] = int(self.m.chan[0o11]) & ~COMP_ACTY
-        self.charge(8)
+        self.charge(10)
         if self.idle_since is None:
             self.idle_since = (self.m.mct, int(self.m.st[Lay.S_ISR_MCT]))
         self.set_bb(0)
@@ -304,7 +315,7 @@ class Executive(Service):
     def NUDIRECT(self) -> None:
         """The idle loop found NEWJOB = +0: the new job is in core set 0 already."""
         self.m.chan[0o11] = int(self.m.chan[0o11]) | COMP_ACTY
-        self.charge(8)
+        self.charge(16)
         self._busy()
         self.dtcb(self.e(C.LOC), self.e(C.BANKSET))
 
@@ -316,7 +327,7 @@ class Executive(Service):
             self.NUDIRECT()
             return
         self.m.chan[0o11] = int(self.m.chan[0o11]) | COMP_ACTY
-        self.charge(10)
+        self.charge(7)  # 110 to the job with CHANJOB's 103
         self._chanjob(self.e(C.LOC), self.e(C.BANKSET))
 
     def _busy(self) -> None:

@@ -41,18 +41,22 @@ class Restarts(Service):
         counted the ALARM routine's MCTs already (the interpreter's ops do)."""
         code &= M15
         self.log.append((self.m.mct, "alarm", code))
+        cost = 39  # measured: 39 first, 36 second, 43 third, 48 fourth and later
         if self.e(C.FAILREG) == 0:
             self.set_e(C.FAILREG, code)
             lamps = self.e(C.DSPTAB + 11)
             self.set_e(C.DSPTAB + 11, lamps | 0o40000 | C.PROG_LAMP)
         elif self.e(C.FAILREG + 1) == 0:
             self.set_e(C.FAILREG + 1, code)
+            cost = 36
         elif self.e(C.FAILREG + 2) & 0o37777 == 0:
             self.set_e(C.FAILREG + 2, code)
+            cost = 43
         else:
             self.set_e(C.FAILREG + 2, code | 0o40000)
+            cost = 48
         if charge:
-            self.charge(30)
+            self.charge(cost)
 
     def ALARM(self) -> None:
         q = self.q()

@@ -25,6 +25,7 @@ class Waitlist(Service):
     def __init__(self, machine, symbols, alarms=None):
         super().__init__(machine, symbols)
         self.alarms = alarms
+        self._was_first = False
 
     # --- the list as times ---------------------------------------------------------------------
     def endtask(self) -> tuple[int, int]:
@@ -32,14 +33,15 @@ class Waitlist(Service):
         return self.address("SVCT3"), 0
 
     def clear(self) -> None:
-        """Fresh start: every slot ENDTASK, 81.92 s apart; TIME3 so the first is 81.92 s off."""
+        """Fresh start: every slot ENDTASK, 81.93 s apart; TIME3 = POSMAX (the first is 1 cs
+        off), as Luminary099's fresh start leaves them."""
         for i in range(C.WAIT_TASKS - 1):
             self.set_e(C.LST1 + i, C.NEG1_2)
         g, b = self.endtask()
         for i in range(C.WAIT_TASKS):
             self.set_e(C.LST2 + 2 * i, g)
             self.set_e(C.LST2 + 2 * i + 1, b)
-        self.set_e(Lay.TIME3, C.NEG1_2 & 0o37777)  # 16384 - 8192
+        self.set_e(Lay.TIME3, 0o37777)
 
     def _t1_from_now(self) -> int:
         """T1 - now in centiseconds (negative or zero when T3RUPT is due already)."""
@@ -67,10 +69,10 @@ class Waitlist(Service):
         n = 0
         while n < C.WAIT_TASKS and lst[n][0] <= dt:
             n += 1
-        self.charge(9 * n)
         if n == C.WAIT_TASKS or lst[-1][1] != self.endtask()[0]:
             self.alarms.bailout(0o1203, ret)
             return False
+        self._was_first = n == 0
         lst.insert(n, (dt, genadr, bbcon))
         lst.pop()
         if n == 0:  # the new task is first: TIME3 := 1.0 - dt
@@ -82,13 +84,20 @@ class Waitlist(Service):
             self.set_e(C.LST2 + 2 * i + 1, b)
         return True
 
+    def _cost(self, base: int) -> int:
+        """Measured WAITLIST-family cost: flat for any position (each further comparison costs
+        what it saves in shifting), 8 less when the task goes first, 4 more when TIME3 has
+        overflowed already."""
+        return base + (4 if self.e(Lay.TIME3) < 0o200 else 0)
+
     # --- entry points ---------------------------------------------------------------------------
     def WAITLIST(self) -> None:
         """``CA dt; TC WAITLIST; 2CADR task``: returns to the word after the 2CADR."""
         self.inhint()
         q = self.q()
+        cost = self._cost(121)
         if self._insert(to_int(self.a15()), self.word(q), self.word(q + 1), q + 2):
-            self.charge(95)
+            self.charge(cost - (8 if self._was_first else 0))
             self.goto(q + 2)
 
     def TWIDDLE(self) -> None:
@@ -96,24 +105,27 @@ class Waitlist(Service):
         self.inhint()
         q = self.q()
         bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        cost = self._cost(133)
         if self._insert(to_int(self.a15()), self.word(q), bb, q + 1):
-            self.charge(100)
+            self.charge(cost - (8 if self._was_first else 0))
             self.goto(q + 1)
 
     def FIXDELAY(self) -> None:
         """``TC FIXDELAY; DEC dt`` inside a task: the task goes on at the next word after dt."""
         q = self.q()
         bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        cost = self._cost(130)
         if self._insert(to_int(self.word(q)), q + 1, bb, None):
-            self.charge(100)
+            self.charge(cost - (8 if self._was_first else 0))
             self.TASKOVER()
 
     def VARDELAY(self) -> None:
         """``CA dt; TC VARDELAY`` inside a task: the task goes on at Q after dt."""
         q = self.q()
         bb = int(self.mem[Lay.BB]) | self.superbank_bits()
+        cost = self._cost(124)
         if self._insert(to_int(self.a15()), q, bb, None):
-            self.charge(98)
+            self.charge(cost - (8 if self._was_first else 0))
             self.TASKOVER()
 
     def LONGCALL(self) -> None:
@@ -154,7 +166,6 @@ class Waitlist(Service):
         q = int(mem[Lay.Q])
         mem[Lay.Q] = mem[Lay.QRUPT]
         mem[Lay.QRUPT] = q
-        self.charge(7)
         self._dispatch_first()
 
     def _dispatch_first(self) -> None:
@@ -178,16 +189,17 @@ class Waitlist(Service):
         g, b = self.endtask()
         self.set_e(C.LST2 + 16, g)
         self.set_e(C.LST2 + 17, b)
-        self.charge(72)
+        # measured: 77 MCT after the lead-in (75 when RUPTAGN is set), whatever the list holds
+        self.charge(75 if self.e(C.RUPTAGN) == 1 else 77)
         self.dtcb(genadr, bbcon)
 
     def TASKOVER(self) -> None:
         """The end of a task: the next one if it is due, else back to the interrupted program."""
-        self.charge(3)
-        if self.e(C.RUPTAGN) == 1:
-            self.charge(4)
+        if self.e(C.RUPTAGN) == 1:  # measured: 76 to the next task (T3RUPT2's 75-77 included)
+            self.charge(-1)
             self._dispatch_first()
             return
+        self.charge(18 - 12)  # measured: 18 to the RESUME; resume() charges 12
         self.resume()
 
     def resume(self) -> None:

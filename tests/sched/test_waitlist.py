@@ -25,27 +25,36 @@ def _word(lgc, addr):
 
 
 def test_list_encoding_matches_the_reference_formulas():
-    # REF §8: TIME3 = 16384 - (T1 - now); LST1 = -(T(k+1) - T(k)) + 1; empty slots NEG1/2.
+    # REF §8: TIME3 = 16384 - (T1 - now); LST1 = -(T(k+1) - T(k)) + 1.  A fresh list, as
+    # Luminary099's fresh start leaves it: TIME3 = POSMAX (T1 = now + 1 cs), every slot the
+    # empty task 8193 cs after the one before (LST1 = NEG1/2 = 57777).
     lgc = booted()
     wl = lgc.os.waitlist
     wl.clear()
     end = lgc.symbols["SVCT3"]
-    assert _word(lgc, Lay.TIME3) == 16384 - 8192
-    assert [_word(lgc, C.LST1 + i) for i in range(8)] == [0o60000] * 8   # -(8192) + 1
-    wl._insert(100, 0o5101, 0o30, None)            # X at now + 100 cs: the new first task
-    assert _word(lgc, Lay.TIME3) == 16384 - 100
-    assert _word(lgc, C.LST1) == (~(8192 - 100 - 1)) & 0o77777          # -(8192-100) + 1
-    assert _word(lgc, C.LST2) == 0o5101 and _word(lgc, C.LST2 + 1) == 0o30
-    assert [_word(lgc, C.LST2 + 2 * i) for i in range(1, 9)] == [end] * 8
-    wl._insert(100, 0o5102, 0, None)               # Y at the same time: after X
-    assert _word(lgc, Lay.TIME3) == 16384 - 100
-    assert _word(lgc, C.LST1) == 1                 # -(100 - 100) + 1
-    assert _word(lgc, C.LST1 + 1) == (~(8192 - 100 - 1)) & 0o77777
-    assert [_word(lgc, C.LST2 + 2 * i) for i in range(3)] == [0o5101, 0o5102, end]
-    wl._insert(50, 0o5103, 0, None)                # Z before both
-    assert _word(lgc, Lay.TIME3) == 16384 - 50
-    assert _word(lgc, C.LST1) == from_int(-(100 - 50) + 1)
-    assert [_word(lgc, C.LST2 + 2 * i) for i in range(4)] == [0o5103, 0o5101, 0o5102, end]
+    lst1 = lambda: [_word(lgc, C.LST1 + i) for i in range(8)]  # noqa: E731
+    lst2 = lambda: [_word(lgc, C.LST2 + 2 * i) for i in range(9)]  # noqa: E731
+    assert _word(lgc, Lay.TIME3) == 0o37777
+    assert lst1() == [0o57777] * 8
+    # X 100 cs from now goes after the empty task due at 1 cs: -(100 - 1) + 1, -(8194 - 100) + 1
+    wl._insert(100, 0o5101, 0o30, None)
+    assert _word(lgc, Lay.TIME3) == 0o37777
+    assert lst1() == [from_int(-98), from_int(-8093)] + [0o57777] * 6
+    assert lst2() == [end, 0o5101] + [end] * 7 and _word(lgc, C.LST2 + 3) == 0o30
+    # Y at the same time goes after X
+    wl._insert(100, 0o5102, 0, None)
+    assert lst1()[:3] == [from_int(-98), 1, from_int(-8093)]
+    assert lst2()[:4] == [end, 0o5101, 0o5102, end]
+    # Z at 50 between the first slot and X
+    wl._insert(50, 0o5103, 0, None)
+    assert lst1()[:4] == [from_int(-48), from_int(-49), 1, from_int(-8093)]
+    assert lst2()[:5] == [end, 0o5103, 0o5101, 0o5102, end]
+    # a task due before the first becomes the first: TIME3 := 16384 - dt
+    lgc.machine.mem[Lay.TIME3] = 16384 - 40   # the first task 40 cs off
+    wl._insert(10, 0o5104, 0, None)
+    assert _word(lgc, Lay.TIME3) == 16384 - 10
+    assert lst1()[0] == from_int(-(40 - 10) + 1)
+    assert lst2()[:2] == [0o5104, end]
 
 
 TASKS = entry("@TASKA\t\tCAF\tK1", "TC\tLOGIT", "TC\tTASKOVER",
@@ -81,10 +90,13 @@ def test_fixdelay_resumes_the_task_later():
 
 
 def _many(n):
-    lines = ["@MAINJOB\tTC\tNEWPHASE", "OCT\t1000"]
+    # from a task 50 ms on: by then the empty-slot task the fresh list has due at 1 cs has run,
+    # so all nine slots are free (right after a restart only eight are)
+    lines = ["@MAINJOB\tCAF\tK5", "TC\tWAITLIST", "2CADR\tTASKM", "RELINT", "TC\tENDOFJOB",
+             "@TASKM\t\tTC\tNEWPHASE", "OCT\t1000"]
     for _ in range(n):
         lines += ["CAF\tK10", "TC\tWAITLIST", "2CADR\tTASKA"]
-    lines += ["RELINT", "CAF\tK6", "TC\tLOGIT", "TC\tENDOFJOB"]
+    lines += ["CAF\tK6", "TC\tLOGIT", "TC\tTASKOVER"]
     return entry(*lines) + TASKS
 
 
