@@ -153,6 +153,21 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_accuracy(args) -> int:
+    from . import accuracy as A
+
+    if args.samples < 1:
+        raise UsageError("--samples must be at least 1")
+    rows = A.table(args.samples, args.seed)
+    print(f"interpretive ops against float, {args.samples} random operands each (seed "
+          f"{args.seed}); errors in LSBs of 2^-28, relative errors where |exact| >= 2^-6")
+    print(A.format_rows(rows))
+    if args.markdown:
+        Path(args.markdown).write_text(A.document(rows, args.samples, args.seed))
+        print(f"wrote {args.markdown}")
+    return 0
+
+
 def cmd_trace(args) -> int:
     from .cpu.reference import TraceRecord  # noqa: F401  (import errors surface here)
     from .system import final_state_lines
@@ -329,6 +344,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="engine for --final-only runs (traces always use the reference)")
     t.add_argument("--no-alarms", action="store_true", help="disable the hardware restart alarms")
     t.set_defaults(func=cmd_trace)
+    ac = sub.add_parser("accuracy", help="fixed point vs float: each interpretive op's error")
+    ac.add_argument("--samples", type=int, default=2000, help="random operands per op (2000)")
+    ac.add_argument("--seed", type=int, default=1)
+    ac.add_argument("--markdown", help="also write the table as a Markdown document")
+    ac.set_defaults(func=cmd_accuracy)
     d = sub.add_parser("demo-rope", help="write the demo rope as a .bin file")
     d.add_argument("-o", "--output", required=True)
     d.set_defaults(func=cmd_demo_rope)

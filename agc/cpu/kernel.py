@@ -451,6 +451,39 @@ def hardware_work_k(mem, chan, st, ctrq, dout):
             return
 
 
+@kernel
+def native_work_k(mem, chan, st, ctrq, dout):
+    """hardware_work_k for the time a native service has just charged: the service stands
+    for instructions of both kinds (TCs and others), so the TC-trap monitor is kept quiet tick
+    by tick, as the instructions it replaces would have kept it."""
+    while True:
+        busy = False
+        while st[S_NEXT_TICK] <= st[S_MCT]:
+            st[S_TCTRAP] = 0
+            st[S_NOTC] = 0
+            alarms = tick_k(mem, chan, st, dout)
+            if alarms != 0:
+                chan[0o77] |= alarms
+                en = st[S_ALARM_ENABLE]
+                fire = ((alarms & CH77_TC_TRAP) != 0 and (en & 2) != 0) or \
+                       ((alarms & CH77_RUPT_LOCK) != 0 and (en & 4) != 0) or \
+                       ((alarms & CH77_NIGHT_WATCHMAN) != 0 and (en & 8) != 0)
+                if fire:
+                    gojam_k(mem, chan, st)
+            busy = True
+        if st[S_DOWNRUPT_AT] >= 0 and st[S_DOWNRUPT_AT] <= st[S_MCT]:
+            st[S_RUPTREQ] |= 1 << 8
+            st[S_DOWNRUPT_AT] = -1
+            busy = True
+        if st[S_CQ_DUE] <= st[S_MCT]:
+            service_queue_k(mem, chan, st, ctrq, dout)
+            busy = True
+        if not busy:
+            st[S_TCTRAP] = 0
+            st[S_NOTC] = 0
+            return
+
+
 @kernel(inline=True)
 def next_event_k(st):
     e = st[S_NEXT_TICK]

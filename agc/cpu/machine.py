@@ -262,11 +262,11 @@ class Machine:
 
     def catch_up(self) -> None:
         """Do the hardware work due by now (scaler ticks, timers, counter requests), as the CPU
-        does between instructions; native services call this between their steps."""
-        from .kernel import hardware_work_k, next_event_k
+        does between instructions; native services call this after charging their MCTs.  The
+        TC-trap monitor counts the service as the TCs and other instructions it stands for."""
+        from .kernel import native_work_k
 
-        if self.st[Lay.S_PARITY_FAIL] != 0 or self.st[Lay.S_MCT] >= next_event_k(self.st):
-            hardware_work_k(self.mem, self.chan, self.st, self.ctrq, self.dout)
+        native_work_k(self.mem, self.chan, self.st, self.ctrq, self.dout)
 
     def gojam(self) -> None:
         """Force a hardware restart (GOJAM), as a restart-monitor alarm would."""

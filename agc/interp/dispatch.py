@@ -273,7 +273,7 @@ class Interpreter:
                 mem[Lay.FB] = self.bankset & 0o76000
                 mem[Lay.Z] = self.loc + 1
                 mem[Lay.A] = sign_extend(self.bankset)  # CA BANKSET; TS BBANK
-                st[Lay.S_TRAP_SKIP] = 0
+                self._redirected()
                 return EXITED
             except InterpAbort as e:
                 self._save_state()
@@ -306,7 +306,7 @@ class Interpreter:
         st = self.m.st
         st[Lay.S_TCTRAP] = 0  # the interpreter executes TCs and other instructions all along
         st[Lay.S_NOTC] = 0
-        if self.catch_up is not None:
+        if self.catch_up is not None:  # (which keeps the TC-trap monitor quiet tick by tick)
             gojams = int(st[Lay.S_GOJAMS])
             self.catch_up()
             if int(st[Lay.S_GOJAMS]) != gojams:
@@ -321,7 +321,15 @@ class Interpreter:
     def _set_z_trap(self, entry: int) -> None:
         name = {DANZIG: "DANZIG", NOIBNKSW: "NOIBNKSW", INTPRET3: "INTPRET3"}[entry]
         self.m.mem[Lay.Z] = self.traps[name]
-        self.m.st[Lay.S_TRAP_SKIP] = 0
+        self._redirected()
+
+    def _redirected(self) -> None:
+        """Z was set by native code: no trap skip, and no RESUME substitution or INDEX pending
+        (they belonged to the trapped instruction, which never executes)."""
+        st = self.m.st
+        st[Lay.S_TRAP_SKIP] = 0
+        st[Lay.S_SUBST] = 0
+        st[Lay.S_INDEX] = 0
 
     # --- addresses --------------------------------------------------------------------------------
     def _direct(self, v: int):
@@ -829,7 +837,7 @@ class Interpreter:
         mem[Lay.BB] = (bank << 10) | (self.bankset & 7)
         mem[Lay.Z] = 0o2000 + (polish & 0o1777) if polish >= 0o2000 else polish
         mem[Lay.Q] = self.traps["DANZIG"]
-        self.m.st[Lay.S_TRAP_SKIP] = 0
+        self._redirected()
         return TO_BASIC
 
     def _switch(self, polish: int) -> int:

@@ -59,8 +59,15 @@ class OperatingLayer:
                 if name in self.symbols:
                     fn = getattr(svc, name)
                     self.table[_full(self.symbols[name])] = (lambda f: lambda budget: f())(fn)
+        if "NATIVE" in self.symbols:
+            self.table[_full(self.symbols["NATIVE"])] = self._missing
         for full in self.table:
             machine.set_trap(full)
+
+    def _missing(self, budget) -> None:
+        q = int(self.m.mem[Lay.Q]) & 0o7777
+        raise RuntimeError(f"the rope reached NATIVE (after a TC from {q - 1:04o}, BB "
+                           f"{int(self.m.mem[Lay.BB]):05o}): an entry point without its service")
 
     def run(self, mct: int | None = None, *, until_mct: int | None = None):
         """Run the machine with its native services for ``mct`` cycles (or until ``until_mct``);
@@ -76,7 +83,8 @@ class OperatingLayer:
             if fn is None:
                 return stop
             fn(target)
-        return stop if stop is not None else m.run(0) if False else stop
+            m.catch_up()  # the time the service charged: timers, counters, alarm monitors
+        return stop
 
     def duty_cycle(self, since_mct: int = 0, idle_at_since: int = 0) -> float:
         """Share of MCTs outside the idle job since ``since_mct`` (idle MCTs then given)."""

@@ -84,7 +84,10 @@ class Service:
     def goto(self, addr12: int) -> None:
         """Continue at a 12-bit address (current banks)."""
         self.m.mem[Lay.Z] = addr12 & 0o7777
-        self.m.st[Lay.S_TRAP_SKIP] = 0
+        st = self.m.st
+        st[Lay.S_TRAP_SKIP] = 0
+        st[Lay.S_SUBST] = 0  # a RESUME's pending BRUPT word belonged to the trapped address
+        st[Lay.S_INDEX] = 0
 
     def dtcb(self, genadr: int, bbcon: int) -> None:
         """Jump to a 2CADR (DTCB): Z := the 12-bit address, BB and the superbank := the BBCON."""

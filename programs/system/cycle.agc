@@ -38,21 +38,21 @@ CYCJOB		CA	CYCLOOPS
 		BZF	CYCDONE		# 0 loops: nothing to do
 		TS	CYCN
 		TC	INTPRET
-		LXA,1	SETPD
+		LXA,1
 			CYCN		# X1 := the loop count
-			0
 		SSP
 			S1
 			1		# TIX steps X1 by 1
-CYCLOOP		VLOAD	VXV
+CYCLOOP		SETPD	VLOAD		# the push-down list from its start each pass
+			0
 			RN
+		VXV	UNIT		# a half-unit normal to RN and VN
 			VN
-		UNIT	PUSH		# a half-unit normal, pushed
-		DOT	DMP
+		PUSH	DOT		# (pushed) . VN
 			VN
+		DMP	ABS
 			KGAIN
-		ABS	SQRT
-		DAD
+		SQRT	DAD
 			KBIAS
 		STORE	TEMP1
 		VLOAD	MXV
