@@ -17,7 +17,9 @@ then run from the ``TC INTPRET`` until ``DONE`` or an abort entry (POODOO/BAILOU
     r["mpac"], r["mode"], r["ovfind"], r["mct"]
 
 Timing: ``mct`` runs from the ``TC INTPRET`` to ``DONE``; it includes ``TC INTPRET``'s 26 MCT
-to the first op and EXIT's 12 (interpreter_timing.md).  No interrupts or counters interfere.
+to the first op and EXIT's 12 (interpreter_timing.md).  Interrupts are off, but the timers
+still count: ``ctr`` is the counter cycles they stole during the run (1 MCT each), which
+``mct`` includes.
 """
 
 from __future__ import annotations
@@ -178,6 +180,7 @@ class FlightInterpreter:
         for a12 in stops:
             m.set_trap(_ff_full(a12))
         start = m.mct
+        ctr0 = int(m.st[Lay.S_CTR_CYCLES])
         aborted = []
         if native:
             from agc.interp.dispatch import Interpreter
@@ -207,6 +210,7 @@ class FlightInterpreter:
         res = {
             "end": where,
             "mct": m.mct - start,
+            "ctr": int(m.st[Lay.S_CTR_CYCLES]) - ctr0,  # counter cycles stolen during the run
             "mpac": [int(mem[MPAC + i]) for i in range(7)],
             "mode": int(mem[MODE]),
             "ovfind": int(mem[OVFIND]),

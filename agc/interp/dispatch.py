@@ -105,6 +105,10 @@ class Interpreter:
         self.on_abort = on_abort
         self.catch_up = catch_up
         self.ops_done = 0
+        # MCT, counter cycles and ISR MCTs when the last TC INTPRET was taken and the last EXIT
+        # left (for measuring an interpretive stretch from outside)
+        self.entered_at = (0, 0, 0)
+        self.exited_at = (0, 0, 0)
 
     # --- memory ---------------------------------------------------------------------------------
     def _fixed_index(self, bank: int, sub: int) -> int:
@@ -195,6 +199,9 @@ class Interpreter:
         """At INTPRET (after ``TC INTPRET``): LOC := Q - 1, BANKSET := BB."""
         m = self.m
         mem = m.mem
+        st = m.st
+        self.entered_at = (int(st[Lay.S_MCT]) - 1, int(st[Lay.S_CTR_CYCLES]),
+                           int(st[Lay.S_ISR_MCT]))
         mem[Lay.L] = 0  # RELINT; EXTEND; QXCH LOC leaves the old LOC in Q
         q = int(mem[Lay.Q]) & 0o7777
         mem[Lay.Q] = int(mem[C.LOC])
@@ -274,6 +281,8 @@ class Interpreter:
                 mem[Lay.Z] = self.loc + 1
                 mem[Lay.A] = sign_extend(self.bankset)  # CA BANKSET; TS BBANK
                 self._redirected()
+                self.exited_at = (int(st[Lay.S_MCT]), int(st[Lay.S_CTR_CYCLES]),
+                                  int(st[Lay.S_ISR_MCT]))
                 return EXITED
             except InterpAbort as e:
                 self._save_state()
