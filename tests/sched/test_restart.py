@@ -110,3 +110,44 @@ def test_bad_phase_pair_is_1107():
     lgc.run(seconds=0.5)
     assert lgc.read("FAILREG") == 0o1107
     assert lgc.read("PHASE1") == 0            # a fresh start: group 1 not restarted either
+
+
+def test_gojam_in_a_protected_interpretive_job_restarts_it():
+    # an interpretive job (FINDVAC, VAC area) in restart group 1: a long loop of DMPs; a GOJAM
+    # in its middle drops it with its VAC area and core set, and the restart runs it again
+    # from the start, to the end
+    body = entry("@MAINJOB\tCAF\tK1", "TC\tLOGIT", "TC\tINTPRET", "AXT,1\tSSP", "1000D", "S1",
+                 "1", "DLOAD", "HALF",
+                 # DMP alone in its word, so DANZIG polls NEWJOB every pass (a loop of
+                 # "DMP TIX" pairs never would, and the Night Watchman would restart it)
+                 "@ILOOP\t\tDMP", "HALF", "TIX,1", "ILOOP", "STORE\tPROD", "EXIT",
+                 "CAF\tK2", "TC\tLOGIT", "TC\tNEWPHASE", "OCT\t1000", "TC\tENDOFJOB",
+                 "@HALF\t\t2DEC\t.5")
+    lgc = build(restart_table("2, 20000, MAINJOB") + "\t\tSETLOC\t1150\nPROD\t\tERASE\t+1\n"
+                "\t\tSETLOC\t5100\n" + body + CONSTS, groups={1: 1})
+    lgc.run(seconds=1.0)
+    assert log(lgc) == [1]                      # 1000 passes take about 2.4 s
+    assert lgc.os.interp.ops_done > 500
+    lgc.machine.gojam()
+    lgc.run(seconds=1.0)
+    assert log(lgc) == [1, 1]                   # restarted from its phase's entry
+    lgc.run(seconds=5.0)
+    assert log(lgc) == [1, 1, 2]
+    assert lgc.read("PROD") == 0 and lgc.read("PROD", 1) == 0   # 1/2^1001 underflows to 0
+    assert lgc.read("VAC1USE") == 0o400         # its VAC area free again
+    assert lgc.read("REDOCTR") == 2
+
+
+def test_interpretive_loop_that_never_polls_newjob_trips_the_night_watchman():
+    # REF §5/§8: the Night Watchman restarts the machine when NEWJOB is not read for 0.64 s.
+    # DANZIG reads it only when no right-hand op is pending, and a taken branch re-enters at
+    # INTPRET +3 without reading it: a loop of "DMP TIX" pairs never does (as on the real
+    # interpreter), so a long one ends in a hardware restart.
+    body = entry("@MAINJOB\tTC\tINTPRET", "AXT,1\tSSP", "3000D", "S1", "1", "DLOAD", "HALF",
+                 "@ILOOP\t\tDMP\tTIX,1", "HALF", "ILOOP", "EXIT", "TC\tENDOFJOB",
+                 "@HALF\t\t2DEC\t.5")
+    lgc = build(restart_table("2, 20000, MAINJOB") + "\t\tSETLOC\t5100\n" + body + CONSTS,
+                groups={1: 1})
+    lgc.run(seconds=1.5)
+    assert lgc.read_channel(0o77) & Lay.CH77_NIGHT_WATCHMAN
+    assert lgc.read("REDOCTR") >= 2
