@@ -117,7 +117,24 @@ class DskyApp(App):
         wire = (f"wire :{self.server.port} {len(self.server.clients)} client(s)"
                 if self.server is not None else "")
         self.query_one("#status", Static).update(
-            f"MCT {m.mct}  LGC {self.lgc.seconds:9.2f} s  x{self.speed:g}  {wire}")
+            f"MCT {m.mct}  LGC {self.lgc.seconds:9.2f} s  x{self.speed:g}{self._duty()}  {wire}")
+
+    def _duty(self) -> str:
+        """The duty cycle over the last 2 s of LGC time (share of MCTs outside the idle job),
+        when the rope runs the native operating layer."""
+        os_ = getattr(self.lgc, "os", None)
+        if os_ is None:
+            return ""
+        samples = self.__dict__.setdefault("_duty_samples", [])
+        now = (self.lgc.mct, os_.executive.idle_total())
+        samples.append(now)
+        window = round(2.0 * Lay.MCT_PER_SECOND)
+        while len(samples) > 2 and now[0] - samples[1][0] >= window:
+            samples.pop(0)
+        m0, i0 = samples[0]
+        if now[0] <= m0:
+            return ""
+        return f"  duty {100 * (1 - (now[1] - i0) / (now[0] - m0)):5.1f}%"
 
     # --- keys ---------------------------------------------------------------------------------
     def action_key(self, name: str) -> None:

@@ -57,3 +57,21 @@ def test_buttons_and_pro():
     assert lgc.read(0o103) == 0o34  # ENTR
     assert pressed, "PRO not seen on channel 32"
     assert released, "PRO not released"
+
+
+def test_status_line_shows_the_duty_cycle_of_the_native_operating_layer():
+    # the project rope's demo cycle keeps the machine about half busy (its 362 interpretive
+    # ops take about 1 s of every 2)
+    from agc.system import LGC
+    from agc.ui.dsky_app import DskyApp
+
+    lgc = LGC.system()
+    lgc.load_pad("erasable_loads/system_demo.toml")
+    app = DskyApp(lgc, speed=1.0)
+    lgc.run(seconds=4.0)
+    assert app._duty() == ""          # one sample: no window yet
+    lgc.run(seconds=2.0)
+    text = app._duty()
+    duty = float(text.split()[1].rstrip("%"))
+    assert 35.0 < duty < 65.0
+    assert DskyApp(LGC.demo(), speed=1.0)._duty() == ""   # no operating layer: nothing shown
