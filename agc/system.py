@@ -70,7 +70,7 @@ class LGC:
 
         lgc = cls(**kw)
         asm.rope.install(lgc.machine)
-        lgc.rope_path = "<assembled>"
+        lgc.rope_path = str(asm.files[0]) if getattr(asm, "files", None) else "<assembled>"
         lgc.typed_symbols = asm.symbols
         for name, sym in asm.symbols.items():
             if sym.value is None:

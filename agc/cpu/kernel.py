@@ -421,6 +421,13 @@ def gojam_k(mem, chan, st):
 @kernel
 def hardware_work_k(mem, chan, st, ctrq, dout):
     """Step 2 of the boundary: alarms/GOJAM, scaler ticks, DOWNRUPT, counter queue, until idle."""
+    work_k(mem, chan, st, ctrq, dout, False)
+
+
+@kernel(inline=True)
+def work_k(mem, chan, st, ctrq, dout, quiet_tc):
+    """hardware_work_k's loop; ``quiet_tc``: clear the TC-trap monitor before every tick (the
+    time of a native service)."""
     while True:
         busy = False
         if st[S_PARITY_FAIL] != 0:
@@ -430,6 +437,9 @@ def hardware_work_k(mem, chan, st, ctrq, dout):
                 gojam_k(mem, chan, st)
             busy = True
         while st[S_NEXT_TICK] <= st[S_MCT]:
+            if quiet_tc:
+                st[S_TCTRAP] = 0
+                st[S_NOTC] = 0
             alarms = tick_k(mem, chan, st, dout)
             if alarms != 0:
                 chan[0o77] |= alarms
@@ -448,6 +458,9 @@ def hardware_work_k(mem, chan, st, ctrq, dout):
             service_queue_k(mem, chan, st, ctrq, dout)
             busy = True
         if not busy:
+            if quiet_tc:
+                st[S_TCTRAP] = 0
+                st[S_NOTC] = 0
             return
 
 
@@ -456,32 +469,7 @@ def native_work_k(mem, chan, st, ctrq, dout):
     """hardware_work_k for the time a native service has just charged: the service stands
     for instructions of both kinds (TCs and others), so the TC-trap monitor is kept quiet tick
     by tick, as the instructions it replaces would have kept it."""
-    while True:
-        busy = False
-        while st[S_NEXT_TICK] <= st[S_MCT]:
-            st[S_TCTRAP] = 0
-            st[S_NOTC] = 0
-            alarms = tick_k(mem, chan, st, dout)
-            if alarms != 0:
-                chan[0o77] |= alarms
-                en = st[S_ALARM_ENABLE]
-                fire = ((alarms & CH77_TC_TRAP) != 0 and (en & 2) != 0) or \
-                       ((alarms & CH77_RUPT_LOCK) != 0 and (en & 4) != 0) or \
-                       ((alarms & CH77_NIGHT_WATCHMAN) != 0 and (en & 8) != 0)
-                if fire:
-                    gojam_k(mem, chan, st)
-            busy = True
-        if st[S_DOWNRUPT_AT] >= 0 and st[S_DOWNRUPT_AT] <= st[S_MCT]:
-            st[S_RUPTREQ] |= 1 << 8
-            st[S_DOWNRUPT_AT] = -1
-            busy = True
-        if st[S_CQ_DUE] <= st[S_MCT]:
-            service_queue_k(mem, chan, st, ctrq, dout)
-            busy = True
-        if not busy:
-            st[S_TCTRAP] = 0
-            st[S_NOTC] = 0
-            return
+    work_k(mem, chan, st, ctrq, dout, True)
 
 
 @kernel(inline=True)
