@@ -16,6 +16,7 @@ K3\t\tDEC\t3
 K4\t\tDEC\t4
 K5\t\tDEC\t5
 K6\t\tDEC\t6
+K10\t\tDEC\t10
 PRIO10\t\tOCT\t10000
 PRIO20\t\tOCT\t20000
 PRIO30\t\tOCT\t30000
@@ -151,3 +152,37 @@ def test_comp_acty_is_on_while_a_job_runs():
     lgc.run(seconds=2.0)
     assert lgc.read("CNT") == 0
     assert not lgc.read_channel(0o11) & 0o2
+
+
+def test_interpretive_job_yields_at_danzig_and_resumes_intact():
+    # REF §7/§8: the interpreter polls NEWJOB between words; a higher job entered by a task
+    # runs at once (CHANG2 swaps the core sets), and the interpretive job resumes with its
+    # MPAC, MODE, LOC and VAC area as they were.
+    body = entry("@MAINJOB\tCAF\tK10", "TC\tWAITLIST", "2CADR\tTASKH", "RELINT",
+                 "TC\tINTPRET", "AXT,1\tSSP", "300D", "S1", "1", "DLOAD", "QUART",
+                 "STORE\t10D",                                  # 1/4 kept in the VAC area
+                 "@ILOOP\t\tDAD", "TINY", "TIX,1", "ILOOP",     # 300 x 2^-20 added
+                 "DSU", "10D", "STORE\tPROD", "EXIT",
+                 "CAF\tK2", "TC\tLOGIT", "TC\tNEWPHASE", "OCT\t1000", "TC\tENDOFJOB",
+                 "@TASKH\t\tCAF\tPRIO30", "TC\tNOVAC", "2CADR\tJOBHIGH", "TC\tTASKOVER",
+                 "@QUART\t\t2DEC\t.25", "@TINY\t\t2DEC\t1 B-20") + LOW_HIGH
+    lgc = build(prog(body, "2, 10000, MAINJOB") + "\t\tSETLOC\t1150\nPROD\t\tERASE\t+1\n",
+                groups={1: 1})
+    lgc.run(seconds=0.2)
+    assert log(lgc) == [4]          # the high job ran in the middle of the loop
+    assert [j.interpretive for j in jobs(lgc.machine.mem)] == [False]  # the loop job runs again
+    lgc.run(seconds=1.0)
+    assert log(lgc) == [4, 2]
+    # 1/4 + 300 x 2^-20 - 1/4 = 300 x 2^-20: the accumulator survived the job switch
+    got = (lgc.read("PROD") * 16384 + lgc.read("PROD", 1)) * 2.0 ** -28
+    assert got == 300 * 2.0 ** -20
+
+
+def test_priochng_lets_a_higher_waiting_job_run_first():
+    body = entry("@MAINJOB\tCAF\tPRIO20", "TC\tNOVAC", "2CADR\tJOBHIGH", "RELINT",
+                 "CAF\tK1", "TC\tLOGIT",
+                 "CAF\tPRIO10", "TC\tPRIOCHNG",   # now below the waiting job: it runs first
+                 "CAF\tK2", "TC\tLOGIT", "TC\tENDOFJOB") + LOW_HIGH
+    lgc = build(prog(body, "1, 30000, MAINJOB"), groups={1: 1})
+    lgc.run(seconds=0.3)
+    assert log(lgc) == [1, 4, 2]

@@ -11,7 +11,7 @@ from .test_executive import CONSTS, entry
 
 def prog(body):
     return restart_table("1, 20000, MAINJOB") + "\t\tSETLOC\t5100\n" + body + CONSTS + \
-        "K10\t\tDEC\t10\nK20\t\tDEC\t20\nK30\t\tDEC\t30\nKM1\t\tDEC\t-1\n"
+        "K20\t\tDEC\t20\nK30\t\tDEC\t30\nKM1\t\tDEC\t-1\n"
 
 
 def booted():
@@ -119,3 +119,21 @@ def test_dt_not_positive_is_alarm_1204_and_p00():
     assert lgc.read("FAILREG") == 0o1204
     assert lgc.read("MODREG") == 0        # POODOO: the abort goes to P00
     assert log(lgc) == []
+
+
+def test_twiddle_vardelay_and_longcall():
+    body = entry("@MAINJOB\tCAF\tK10", "TC\tTWIDDLE", "ADRES\tTASKV", "RELINT",
+                 "EXTEND", "DCA\tLTIME", "TC\tLONGCALL", "2CADR\tTASKD", "RELINT",
+                 "TC\tENDOFJOB",
+                 "@TASKV\t\tCAF\tK1", "TC\tLOGIT", "CAF\tK20", "TC\tVARDELAY",
+                 "CAF\tK2", "TC\tLOGIT", "TC\tTASKOVER",
+                 "@LTIME\t\tDEC\t1", "DEC\t616") + TASKS   # 16384 + 616 = 17000 cs = 170 s
+    lgc = build(prog(body), groups={1: 1})
+    lgc.run(seconds=0.2)
+    assert log(lgc) == [1]            # TASKV at 0.1 s, then waiting 0.2 s
+    lgc.run(seconds=0.2)
+    assert log(lgc) == [1, 2]
+    lgc.run(seconds=169.0)            # LONGCALL beyond 162.5 s: in two waitlist steps
+    assert log(lgc) == [1, 2]
+    lgc.run(seconds=1.0)
+    assert log(lgc) == [1, 2, 4]
