@@ -39,6 +39,9 @@ Facts of the flight code worth knowing (all checked against the oracle recording
 from __future__ import annotations
 
 from .context import MODE_DP, OpContext
+# DMPSUB / DSQSUB as numba kernels; ``_dmpsub`` and the body of ``_dsq_ref`` below are their
+# register-level reference (tests/interp/test_fast_words.py)
+from .fastword import dmpsub as _fdmpsub, dsqsub as _fdsqsub
 
 __all__ = [
     "dad", "dsu", "bdsu", "tad", "dmp", "dmpr", "ddv", "bddv", "sign", "dsq", "round_",
@@ -438,19 +441,28 @@ def tad(c: OpContext, x) -> None:
 # ============================================================================================
 def dmp(c: OpContext, x) -> None:
     """DMP X: TP MPAC := MPAC,+1 x X (unrounded; MODE kept)."""
-    _dmpsub(c, x[0], x[1])
+    m = c.mpac
+    m[0], m[1], m[2] = _fdmpsub(m[0], m[1], x[0], x[1])
     c.cost += _ADDR + 1 + _DMPSUB + 1
 
 
 def dmpr(c: OpContext, x) -> None:
     """DMPR X: DMP then round to DP (MODE DP)."""
-    _dmpsub(c, x[0], x[1])
+    m = c.mpac
+    m[0], m[1], m[2] = _fdmpsub(m[0], m[1], x[0], x[1])
     c.mode = MODE_DP
     c.cost += _ADDR + 1 + _DMPSUB + 1 + 2 + _round(c) + 1
 
 
 def dsq(c: OpContext) -> None:
     """DSQ: TP MPAC := (MPAC,+1)^2 (MODE kept)."""
+    m = c.mpac
+    m[0], m[1], m[2] = _fdsqsub(m[0], m[1])
+    c.cost += _UNARY + 1 + _DSQSUB + 1
+
+
+def _dsq_ref(c: OpContext) -> None:
+    """DSQ, register level (the reference of ``dsq``)."""
     m = c.mpac
     m0, m1 = m[0], m[1]
     low, _ = _mp(_sx(m1), m1)

@@ -47,6 +47,7 @@ from __future__ import annotations
 from agc.word import add16 as _add, dp_from_float, overflow_correct as _oc, sign_extend as _sx
 
 from .context import OpContext
+from .fastword import sine as _ksine  # SINE as one numba kernel; ``_sine`` is its reference
 
 __all__ = ["sqrt", "sin", "cos", "asin", "acos", "OPS", "ALARM_ASIN_ACOS", "ABORT_SQRT",
            "SIN_COEFFS", "ACOS_COEFFS", "SQRT_SEEDS"]
@@ -387,7 +388,8 @@ def sqrt(c: OpContext) -> None:
 
 
 def _sine(m):
-    """SIN of MPAC(DP) in revolutions, scaled 1/2 -> TP MPAC; returns the MCT from SINE."""
+    """SIN of MPAC(DP) in revolutions, scaled 1/2 -> TP MPAC; returns the MCT from SINE.
+    (Register level: the reference of ``fastword.sine``, which the ops call.)"""
     hi, lo = m[0], m[1]
     l2 = _add(_sx(lo), _sx(lo))
     a = _add(_sx(hi), _sx(hi))
@@ -429,7 +431,9 @@ def _sine(m):
 
 def sin(c: OpContext) -> None:
     """SIN: MPAC := sin(2 pi MPAC)/2 (REF §7)."""
-    c.cost += _DISPATCH + _sine(c.mpac)
+    m = c.mpac
+    m[0], m[1], m[2], cost = _ksine(m[0], m[1])
+    c.cost += _DISPATCH + cost
 
 
 def cos(c: OpContext) -> None:
@@ -441,8 +445,8 @@ def cos(c: OpContext) -> None:
         m[0], m[1] = _neg(m[0]), _neg(m[1])
         cost += 7
     m[0] = _oc(_add(_sx(_QUARTER), _sx(m[0])))
-    cost += 4
-    c.cost += _DISPATCH + cost + _sine(m)
+    m[0], m[1], m[2], k = _ksine(m[0], m[1])
+    c.cost += _DISPATCH + cost + 4 + k
 
 
 def _arccos(c, m, is_asin):

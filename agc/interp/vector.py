@@ -46,6 +46,11 @@ Facts of the flight code that show in the results (all checked against the fligh
 from __future__ import annotations
 
 from .context import MODE_DP, MODE_VECTOR, OpContext
+# the fast exact forms (numba kernels) of the hot subroutines; the register-level code below
+# stays as their reference (``_dmpsub``, ``_dotsub_ref``, ``_vxv_ref`` ...), checked against
+# them in tests/interp/test_fast_words.py
+from .fastword import dmpsub as _fdmpsub, dotsub as _kdotsub, sqrtsub as _ksqrtsub
+from .fastword import unitdv as _kunitdv, vsqsub as _kvsqsub, vxv as _kvxv
 
 __all__ = [
     "vad", "vsu", "bvsu", "dot", "vxv", "vproj", "vxsc", "vsc", "mxv", "vxm", "unit",
@@ -374,9 +379,9 @@ _DOTSUB_FIXED = 3 + 50 + 9 + 4 + 4 + 50 + 12 + 6 + 4 + 50 + 12
 _VSQSUB_FIXED = 3 + 34 + 9 + 4 + 34 + 12 + 6 + 34 + 1 + 12
 
 
-def _dotsub(c, m, a, b, d):
-    """DOTSUB: MPAC vector . (a, b, d) (three DP words pairs).  Returns (mpac7, cost incl. the
-    return via DOTRET)."""
+def _dotsub_ref(c, m, a, b, d):
+    """DOTSUB, register level (the reference of ``_dotsub``): MPAC vector . (a, b, d) (three DP
+    word pairs).  Returns (mpac7, cost incl. the return via DOTRET)."""
     p = _dmpsub(m[0], m[1], a[0], a[1])
     q = _dmpsub(m[3], m[4], b[0], b[1])
     r = _dmpsub(m[5], m[6], d[0], d[1])
@@ -384,13 +389,51 @@ def _dotsub(c, m, a, b, d):
     return out, _DOTSUB_FIXED + k
 
 
-def _vsqsub(c, m):
-    """VSQSUB: MPAC vector . itself.  Returns (mpac7, cost incl. the return via DOTRET)."""
+def _vsqsub_ref(c, m):
+    """VSQSUB, register level (the reference of ``_vsqsub``).  Returns (mpac7, cost)."""
     p = _dsqsub(m[0], m[1])
     q = _dsqsub(m[3], m[4])
     r = _dsqsub(m[5], m[6])
     out, k = _dot_sum(c, p, q, r)
     return out, _VSQSUB_FIXED + k
+
+
+def _dot_tail(c, a1, a2, s1, s2):
+    """The tests after the sums of DOTSUB/VSQSUB (``fastword.dotsub``'s A1, A2): an X + Y
+    overflow sets OVFIND := +-1 and leaves +-1 in A (the MPAC+5 junk word), a final overflow
+    takes OVERFLOW.  Returns the 7 MPAC words and the data-dependent cost (as ``_dot_sum``)."""
+    t = a1 & 0o140000
+    if t == 0o040000 or t == 0o100000:
+        junk = 1 if t == 0o040000 else 0o77776
+        c.ovfind = junk
+        cost = 2
+    else:
+        junk = (a1 & 0o37777) | ((a1 >> 1) & 0o40000)
+        cost = 1
+    s0 = (a2 & 0o37777) | ((a2 >> 1) & 0o40000)
+    t = a2 & 0o140000
+    if t == 0o040000 or t == 0o100000:
+        s0, s1, k = _overflow(c, s0, s1, 1 if t == 0o040000 else 0o177776)
+        cost += 1 + k + 2
+    else:
+        cost += 2
+    return [s0, s1, s2, 0, 0, junk, 0], cost
+
+
+def _dotsub(c, m, x, i, j, k):
+    """DOTSUB: MPAC vector . (x[i], x[i+1]), (x[j], x[j+1]), (x[k], x[k+1]) (three DP word
+    pairs of the operand).  Returns (mpac7, cost incl. the return via DOTRET)."""
+    a1, a2, s1, s2 = _kdotsub(m[0], m[1], m[3], m[4], m[5], m[6],
+                              x[i], x[i + 1], x[j], x[j + 1], x[k], x[k + 1])
+    out, cost = _dot_tail(c, a1, a2, s1, s2)
+    return out, _DOTSUB_FIXED + cost
+
+
+def _vsqsub(c, m):
+    """VSQSUB: MPAC vector . itself.  Returns (mpac7, cost incl. the return via DOTRET)."""
+    a1, a2, s1, s2 = _kvsqsub(m[0], m[1], m[3], m[4], m[5], m[6])
+    out, cost = _dot_tail(c, a1, a2, s1, s2)
+    return out, _VSQSUB_FIXED + cost
 
 
 def _vround(c, p0, p1, p2):
@@ -525,6 +568,15 @@ def _sqrtsub(c, t0, t1, t2):
             return r0, r1, t2, n, cost + 1 + k
         t0, t1, t2, _ = _tp_shift_left(t0, t1, t2)
         cost += 11
+
+
+def _fsqrtsub(c, t0, t1, t2):
+    """``_sqrtsub`` by its kernel (``fastword.sqrtsub``): the same results; the abort raised
+    here."""
+    r0, r1, t2, n, cost, bad = _ksqrtsub(t0, t1, t2)
+    if bad:
+        c.abort(0o1302)
+    return r0, r1, t2, n, cost
 
 
 def _finaldv(acc, q0, d0, neg):
@@ -662,7 +714,7 @@ def bvsu(c: OpContext, x) -> None:
 
 def dot(c: OpContext, x) -> None:
     """DOT X: MPAC := MPAC . X (TP, MODE DP)."""
-    out, k = _dotsub(c, c.mpac, x[0:2], x[2:4], x[4:6])
+    out, k = _dotsub(c, c.mpac, x, 0, 2, 4)
     c.mpac = out
     c.mode = MODE_DP
     c.cost += ADDR_PREFIX + 5 + k + 5
@@ -671,6 +723,28 @@ def dot(c: OpContext, x) -> None:
 def vxv(c: OpContext, x) -> None:
     """VXV X: MPAC := MPAC x X (right-handed); the TP products are truncated to DP before the
     differences; MPAC+2 keeps the third word of the last product (M2 X3)."""
+    m = c.mpac
+    p0, p1, p2, q0, q1, r0, r1, ovz, ovy, ovx = _kvxv(m[0], m[1], m[3], m[4], m[5], m[6],
+                                                      x[0], x[1], x[2], x[3], x[4], x[5])
+    cost = ADDR_PREFIX + 89 + 6 * 49
+    # the OVERFLOW fix-ups in the flight order Z, Y, X (the last one sets OVFIND); the BZF
+    # tests (2 MCT each) are in the fixed cost, an OVERFLOW call adds _fix's figure less those 2
+    if ovz:
+        r0, r1, k = _fix(c, r0, r1, ovz, 2)
+        cost += k - 2
+    if ovy:
+        q0, q1, k = _fix(c, q0, q1, ovy, 1)
+        cost += k - 2
+    if ovx:
+        p0, p1, k = _fix(c, p0, p1, ovx, 0)
+        cost += k - 2 + 1
+    c.mpac = [p0, p1, p2, q0, q1, r0, r1]
+    c.cost += cost
+
+
+def _vxv_ref(c: OpContext, x) -> None:
+    """VXV, register level (the reference of ``vxv``): MPAC := MPAC x X, the products and
+    differences word by word as the flight code does them."""
     m = c.mpac
     m1, m2, m3 = (m[0], m[1]), (m[3], m[4]), (m[5], m[6])
     x1, x2, x3 = (x[0], x[1]), (x[2], x[3]), (x[4], x[5])
@@ -701,7 +775,7 @@ def _dvxsc_core(c, s, x):
     cost = 4 + 3 + 14 + 13 + 9 + 1 + 5
     out = [0] * 7
     for i, j in ((0, 0), (3, 2), (5, 4)):
-        p = _dmpsub(s[0], s[1], x[j], x[j + 1])
+        p = _fdmpsub(s[0], s[1], x[j], x[j + 1])
         out[i], out[i + 1], k = _vround(c, *p)
         cost += 51 + k
     return out, cost
@@ -715,7 +789,7 @@ def vxsc(c: OpContext, x) -> None:
         out = list(m)
         cost = ADDR_PREFIX + 2 + 18 + 13
         for i in (0, 3, 5):
-            p = _dmpsub(m[i], m[i + 1], x[0], x[1])
+            p = _fdmpsub(m[i], m[i + 1], x[0], x[1])
             out[i], out[i + 1], k = _vround(c, *p)
             cost += 51 + k
         out[2] = 0
@@ -730,7 +804,7 @@ def vxsc(c: OpContext, x) -> None:
 
 def vproj(c: OpContext, x) -> None:
     """VPROJ X: MPAC := (MPAC . X) X (the dot product's DP part times X, rounded per component)."""
-    d, k = _dotsub(c, c.mpac, x[0:2], x[2:4], x[4:6])
+    d, k = _dotsub(c, c.mpac, x, 0, 2, 4)
     out, k2 = _dvxsc_core(c, d[0:2], x)
     c.mpac = out
     c.mode = MODE_VECTOR
@@ -738,14 +812,16 @@ def vproj(c: OpContext, x) -> None:
 
 
 def _matrix(c, x, rows):
-    m = list(c.mpac)
-    res = []
-    cost = 2 + 24 + 28 + 22 + 16
-    for r in rows:
-        d, k = _dotsub(c, m, *(x[i:i + 2] for i in r))
-        res.append(d)
-        cost += 1 + k
-    c.mpac = [res[0][0], res[0][1], res[2][2], res[1][0], res[1][1], res[2][0], res[2][1]]
+    m = c.mpac  # DOTSUB only reads it; the new list is built at the end
+    cost = 2 + 24 + 28 + 22 + 16 + 3 * (1 + _DOTSUB_FIXED)
+    (i0, j0, k0), (i1, j1, k1), (i2, j2, k2) = rows
+    r0, k = _dotsub(c, m, x, i0, j0, k0)
+    cost += k - _DOTSUB_FIXED
+    r1, k = _dotsub(c, m, x, i1, j1, k1)
+    cost += k - _DOTSUB_FIXED
+    r2, k = _dotsub(c, m, x, i2, j2, k2)
+    cost += k - _DOTSUB_FIXED
+    c.mpac = [r0[0], r0[1], r2[2], r1[0], r1[1], r2[0], r2[1]]
     return cost
 
 
@@ -938,7 +1014,7 @@ def unit(c: OpContext) -> None:
         return
     cost += 1 + 4 + 2 + 3 + 1
     c.vac[34], c.vac[35] = sq[0], sq[1]
-    r0, r1, r2, n, k = _sqrtsub(c, sq[0], sq[1], sq[2])
+    r0, r1, r2, n, k = _fsqrtsub(c, sq[0], sq[1], sq[2])
     cost += k + 2
     vb = [v[0], v[1], v[3], v[4], v[5], v[6]]
     if _cls(r0) != 0:
@@ -975,7 +1051,7 @@ def unit(c: OpContext) -> None:
     cost += 9
     out = [0] * 7
     for i, j in ((0, 0), (3, 2), (5, 4)):
-        q0, q1, k = _unitdv(vb[j], vb[j + 1], mt, r0, r1)
+        q0, q1, k = _kunitdv(vb[j], vb[j + 1], mt, r0, r1)
         out[i], out[i + 1] = q0, q1
         cost += 10 + k
     out[2] = r2
@@ -1029,7 +1105,7 @@ def abval(c: OpContext) -> None:
     cost = UNARY_PREFIX + 2 + 1 + k + 2 + 4 + 2 + 3 + 1
     c.mode = MODE_DP
     c.vac[34], c.vac[35] = sq[0], sq[1]
-    r0, r1, r2, n, k = _sqrtsub(c, sq[0], sq[1], sq[2])
+    r0, r1, r2, n, k = _fsqrtsub(c, sq[0], sq[1], sq[2])
     cost += k
     t, k = _sqrt_tail(r0, r1, r2, n)
     c.mpac = t + sq[3:7]
