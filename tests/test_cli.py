@@ -76,3 +76,28 @@ def test_console_script_entry_point():
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert "ran " in r.stdout
+
+
+def test_run_default_is_the_project_rope_with_its_operating_layer(capsys):
+    code, out, err = run_cli("run", "--seconds", "4.5", capsys=capsys)
+    assert code == 0, err
+    assert "programs/system/main.agc" in out
+    assert "demo cycle: 2 major cycles done" in out      # one every 2 s, the first at 0.01 s
+    assert "duty cycle" in out and "restart groups: 1.1" in out
+    assert "FAILREG 00000 00000 00000" in out
+
+
+def test_accuracy_prints_every_op(capsys):
+    code, out, err = run_cli("accuracy", "--samples", "30", capsys=capsys)
+    assert code == 0, err
+    rows = {ln.split()[0]: ln.split() for ln in out.splitlines()[2:]}
+    for op in ("DAD", "DMP", "DDV", "SQRT", "SIN", "ASIN", "VXV", "MXV", "UNIT"):
+        assert op in rows
+    assert float(rows["DAD"][2]) == 0.0       # exact where the LGC is exact
+    assert float(rows["SIN"][2]) > 0.0
+
+
+def test_accuracy_rejects_bad_samples(capsys):
+    code, out, err = run_cli("accuracy", "--samples", "0", capsys=capsys)
+    assert code != 0
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
