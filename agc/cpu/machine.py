@@ -26,6 +26,18 @@ from ..layout import (
 )
 
 
+_NATIVE_WORK = []
+
+
+def _native_work():
+    """The kernel's native_work_k, imported once (the kernel module compiles on first use)."""
+    if not _NATIVE_WORK:
+        from .kernel import native_work_k
+
+        _NATIVE_WORK.append(native_work_k)
+    return _NATIVE_WORK[0]
+
+
 class MachineError(ValueError):
     """A request the machine cannot honour (address out of range, full counter queue...)."""
 
@@ -264,9 +276,13 @@ class Machine:
         """Do the hardware work due by now (scaler ticks, timers, counter requests), as the CPU
         does between instructions; native services call this after charging their MCTs.  The
         TC-trap monitor counts the service as the TCs and other instructions it stands for."""
-        from .kernel import native_work_k
-
-        native_work_k(self.mem, self.chan, self.st, self.ctrq, self.dout)
+        st = self.st
+        # nothing due: skip the call (a tick is due every 26.7 MCT, so this is the rare case)
+        now = st[Lay.S_MCT]
+        if now < st[Lay.S_NEXT_TICK] and now < st[Lay.S_CQ_DUE] and not (
+                0 <= st[Lay.S_DOWNRUPT_AT] <= now) and st[Lay.S_PARITY_FAIL] == 0:
+            return
+        _native_work()(self.mem, self.chan, st, self.ctrq, self.dout)
 
     def gojam(self) -> None:
         """Force a hardware restart (GOJAM), as a restart-monitor alarm would."""
