@@ -15,6 +15,7 @@ from .. import layout as Lay
 from ..interp.dispatch import DANZIG, INTPRET3, NOIBNKSW, Interpreter
 from .display import Display
 from .executive import Executive
+from .pinball import Pinball
 from .restart import Restarts
 from .waitlist import Waitlist
 
@@ -41,6 +42,9 @@ class OperatingLayer:
         self.waitlist = Waitlist(machine, self.symbols, alarms=self.restarts)
         self.restarts.executive = self.executive
         self.restarts.waitlist = self.waitlist
+        self.pinball = Pinball(machine, self.symbols, executive=self.executive,
+                               restarts=self.restarts, display=self.display)
+        self.display.pinball = self.pinball
         traps = {"INTPRET": self.symbols["INTPRET"], "INTPRET3": self.symbols["INTPRET"] + 3,
                  "DANZIG": self.symbols["DANZIG"], "NOIBNKSW": self.symbols["NOIBNKSW"]}
         self.interp = Interpreter(machine, traps, on_newjob=self.executive.chang2,
@@ -54,7 +58,7 @@ class OperatingLayer:
         for name in ("INTPRET3", "DANZIG", "NOIBNKSW"):
             self.table[_full(traps[name])] = (lambda k: lambda budget: self.interp.enter(k, budget))(
                 kinds[name])
-        for svc in (self.executive, self.waitlist, self.restarts, self.display):
+        for svc in (self.executive, self.waitlist, self.restarts, self.display, self.pinball):
             for name in svc.SERVICES:
                 if name in self.symbols:
                     fn = getattr(svc, name)

@@ -36,9 +36,13 @@ class Display(Service):
         self.set_e(C.DSPTAB + 11, self.e(C.DSPTAB + 11) | 0o40000)
         self.set_e(Lay.TIME4, T4_REARM)
 
+    pinball = None  # the PINBALL service, for its once-a-second monitor displays
+
     def T4RUPT(self) -> None:
         """From the T4RUPT lead-in (A = the interrupted BBANK)."""
         self.set_e(C.BANKRUPT, self.a15() | self.superbank_bits())
+        if self.pinball is not None:
+            self.pinball.tick()
         sent = self._send_one()
         self.set_e(Lay.TIME4, T4_RELAY if sent else T4_REARM)
         self.charge(45 if sent else 30)

@@ -1,7 +1,7 @@
 # Filename:	leadins.agc
 # Purpose:	The interrupt vectors (4 words each from 4000, REF §4).  GOJAM goes to GOPROG,
-#		T3RUPT to the Waitlist, T4RUPT to the display driver; the others are unused by
-#		the system and return at once.
+#		T3RUPT to the Waitlist, T4RUPT to the display driver, KEYRUPT1 to PINBALL; the
+#		others are unused by the system and return at once.
 
 		SETLOC	4000
 		INHINT			# GOJAM: power-up and hardware restarts
@@ -29,10 +29,10 @@
 		XCH	BBANK
 		TCF	T4RUPT
 
-		RESUME			# KEYRUPT1
-		NOOP
-		NOOP
-		NOOP
+		DXCH	ARUPT		# KEYRUPT1: a key for PINBALL
+		CAF	KEYRPTBB
+		XCH	BBANK
+		TCF	KEYRUPT1
 
 		RESUME			# KEYRUPT2
 		NOOP
@@ -63,3 +63,4 @@
 GOBB		BBCON	GOPROG
 T3RPTBB		BBCON	T3RUPT
 T4RPTBB		BBCON	T4RUPT
+KEYRPTBB	BBCON	KEYRUPT1

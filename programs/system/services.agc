@@ -56,8 +56,10 @@ GOPROG		TCF	NATIVE		# the GOJAM vector comes here
 NEWPHASE	TCF	NATIVE		# TC NEWPHASE; OCT gppp (group g, phase ppp)
 FRESHSTART	TCF	NATIVE		# V36
 
-# --- the display (T4RUPT_PROGRAM.agc) -----------------------------------------------------------
+# --- the display (T4RUPT_PROGRAM.agc) and the keyboard (PINBALL) ---------------------------------
 T4RUPT		TCF	NATIVE
+KEYRUPT1	TCF	NATIVE		# from the KEYRUPT1 lead-in: enters CHARIN
+CHARIN		TCF	NATIVE		# the job that works one key (priority 30)
 
 NATIVE		TCF	NATIVE		# no native services: stop here
 

@@ -1,0 +1,386 @@
+"""PINBALL, native (REF §9; Luminary099 PINBALL_GAME_BUTTONS_AND_LIGHTS.agc): the verb/noun
+keyboard and display system of the project rope, a first set of verbs and nouns.
+
+Keys: KEYRUPT1 reads channel 15 and enters a CHARIN job (priority 30) with the key code in its
+MPAC, as the flight code does; the job works the key and ends.  The display goes out through
+DSPTAB and T4RUPT (agc.sched.display), so the DSKY sees relay words on channel 10 at the flight
+rate; OPR ERR, VERB/NOUN flash and KEY REL are channel-11 bits.  VERBREG, NOUNREG, DSPCOUNT,
+XREG/YREG/ZREG and NOUNCADR are kept at their Luminary099 addresses.
+
+Implemented: VERB/NOUN entry; data loads (a leading + or - means decimal, exactly 5 digits;
+no sign octal, 1-5 digits, 8 and 9 refused); CLR; ENTR (execute at pass 0, accept data at
+higher passes); RSET (OPR ERR, PROG lamp and FAILREG cleared, display re-sent); KEY REL (lamp
+off).  Verbs 01-05 (octal display), 06 (decimal), 11-15, 16 (monitors, every second), 21-25
+(loads), 35 (lamp test, 5 s), 36 (fresh start), 37 (change program: 00).  Nouns 01/02/03
+(machine address to be specified, as fraction / whole / degrees), 09 (alarm codes), 20 (ICDU
+angles), 21 (PIPAs), 36 (LGC clock), 65 (sampled LGC time).  Everything else answers OPR ERR.
+Not yet: verbs 07, 17, 27, 32-34, the extended verbs, program displays (NVSUB, ENDIDLE,
+flashing requests), the other nouns (docs/dsky.md).
+"""
+
+from __future__ import annotations
+
+from .. import layout as Lay
+from . import cells as C
+from .base import M15, Service
+
+# Luminary099 addresses
+VERBREG, NOUNREG, DSPCOUNT = 0o1001, 0o1002, 0o777
+XREG, YREG, ZREG = 0o1003, 0o1004, 0o1005
+NOUNCADR = 0o1017
+PRIO30 = 0o30000
+
+# channel 11 lamps
+KEY_REL, VN_FLASH, OPR_ERR = 0o20, 0o40, 0o100
+
+# relay codes (REF §6)
+CODES = {"0": 0o25, "1": 0o03, "2": 0o31, "3": 0o33, "4": 0o17, "5": 0o36, "6": 0o34,
+         "7": 0o23, "8": 0o35, "9": 0o37, " ": 0}
+KEYS = {0o01: "1", 0o02: "2", 0o03: "3", 0o04: "4", 0o05: "5", 0o06: "6", 0o07: "7",
+        0o10: "8", 0o11: "9", 0o20: "0", 0o21: "VERB", 0o22: "RSET", 0o31: "KEY REL",
+        0o32: "+", 0o33: "-", 0o34: "ENTR", 0o36: "CLR", 0o37: "NOUN"}
+
+# nouns: number -> (components, scale per component, fixed address or None = to be specified)
+#   scales: "octal", "fraction" (.XXXXX), "whole", "degrees" (XXX.XX of a 15-bit CDU word),
+#   "hours"/"minutes"/"seconds" of a DP centisecond clock
+NOUNS = {
+    1: (3, "fraction", None), 2: (3, "whole", None), 3: (3, "degrees", None),
+    9: (3, "octal", C.FAILREG), 20: (3, "degrees", Lay.CDUX), 21: (3, "whole", Lay.PIPAX),
+    36: (3, "clock", Lay.TIME2), 65: (3, "clock", Lay.TIME2),
+}
+DISPLAY_VERBS = {1: (0,), 2: (1,), 3: (2,), 4: (0, 1), 5: (0, 1, 2), 6: None}
+LOAD_VERBS = {21: (0,), 22: (1,), 23: (2,), 24: (0, 1), 25: (0, 1, 2)}
+
+
+class Pinball(Service):
+    SERVICES = ("KEYRUPT1", "CHARIN")
+
+    def __init__(self, machine, symbols, executive=None, restarts=None, display=None):
+        super().__init__(machine, symbols)
+        self.executive = executive
+        self.restarts = restarts
+        self.display = display
+        self.reset()
+
+    def reset(self) -> None:
+        self.mode = None          # "verb", "noun", "addr", "data", "prog" or None
+        self.verb = [" ", " "]
+        self.noun = [" ", " "]
+        self.regs = [[" "] * 6 for _ in range(3)]   # sign + 5 digits, R1-R3
+        self.loading: list[int] = []                 # registers still to load
+        self.reg = 0                                 # the register being loaded
+        self.entry = ""                              # digits keyed into it
+        self.sign = ""                               # "+" / "-" (decimal) or "" (octal)
+        self.address = None                          # the specified machine address
+        self.values: dict[int, int] = {}             # loaded words by component
+        self.monitor = None                          # (verb, noun) refreshed every second
+        self.next_monitor = 0
+        self.lamp_test_until = None
+
+    # --- interrupt and job ---------------------------------------------------------------------
+    def KEYRUPT1(self) -> None:
+        """From the KEYRUPT1 lead-in: a CHARIN job for the key (REF §9), then RESUME."""
+        self.set_e(C.BANKRUPT, self.a15() | self.superbank_bits())
+        key = int(self.m.chan[Lay.CH_MNKEYIN]) & 0o37
+        self.executive.enter_job(PRIO30, self.address_of("CHARIN"), 0, vac=False)
+        k = self.e(C.LOCCTR) // C.CORE_SET_WORDS
+        self.set_e(C.CORE_SET_0 + C.CORE_SET_WORDS * k, key)     # into the job's MPAC
+        self.charge(95)
+        self.display.resume_noq()
+
+    def CHARIN(self) -> None:
+        self.key(KEYS.get(self.e(C.MPAC), None))
+        self.charge(350)
+        self._show()
+        self.executive.ENDOFJOB()
+
+    def address_of(self, name: str) -> int:
+        return int(self.sym[name])
+
+    # --- keys ----------------------------------------------------------------------------------
+    def key(self, name: str | None) -> None:
+        if name is None:
+            return self._oprerr()
+        if name == "RSET":
+            return self._rset()
+        if name == "KEY REL":
+            self._lamp(KEY_REL, False)
+            return None
+        if name == "VERB":
+            self.mode, self.verb, self.monitor = "verb", [" ", " "], None
+            self.loading = []
+            self._flash(False)
+            return None
+        if name == "NOUN":
+            self.mode, self.noun, self.monitor = "noun", [" ", " "], None
+            return None
+        if name in "0123456789":
+            return self._digit(name)
+        if name in "+-":
+            if self.mode == "data" and not self.entry and not self.sign:
+                self.sign = name
+                self.regs[self.reg] = [name] + [" "] * 5
+                return None
+            return self._oprerr()
+        if name == "CLR":
+            if self.mode in ("data", "addr"):
+                self.entry, self.sign = "", ""
+                self.regs[self.reg] = [" "] * 6
+            return None
+        if name == "ENTR":
+            return self._enter()
+        return self._oprerr()
+
+    def _digit(self, d: str) -> None:
+        if self.mode in ("verb", "noun", "prog"):
+            field = self.verb if self.mode == "verb" else self.noun
+            if field[0] == " ":
+                field[0] = d
+            elif field[1] == " ":
+                field[1] = d
+            return None  # a third digit is ignored (DSPCOUNT blocks it)
+        if self.mode in ("data", "addr"):
+            if len(self.entry) >= 5:
+                return None
+            if not self.sign and d in "89":
+                return self._oprerr()
+            self.entry += d
+            reg = self.regs[self.reg]
+            reg[len(self.entry)] = d
+            return None
+        return self._oprerr()
+
+    def _enter(self) -> None:
+        if self.mode in ("data", "addr"):
+            return self._accept()
+        if self.mode == "prog":
+            return self._change_program()
+        return self._execute()
+
+    # --- executing a verb ------------------------------------------------------------------------
+    def _execute(self) -> None:
+        try:
+            v = int("".join(self.verb))
+        except ValueError:
+            return self._oprerr()
+        self.mode = None
+        if v == 35:
+            return self._lamp_test()
+        if v == 36:
+            self.restarts.fresh_start(clear_failreg=True)
+            self.reset()
+            return None
+        if v == 37:
+            self.mode, self.noun = "prog", [" ", " "]
+            self._flash(True)
+            return None
+        try:
+            n = int("".join(self.noun))
+        except ValueError:
+            return self._oprerr()
+        noun = NOUNS.get(n)
+        base = v - 10 if 11 <= v <= 16 else v
+        if noun is None or not (base in DISPLAY_VERBS or v in LOAD_VERBS):
+            return self._oprerr()
+        self.vn = (v, n)
+        if noun[2] is None:  # machine address to be specified: octal in R3 first
+            self.mode, self.reg, self.entry, self.sign = "addr", 2, "", ""
+            self.regs[2] = [" "] * 6
+            self._flash(True)
+            return None
+        self.address = noun[2]
+        return self._run_verb()
+
+    def _run_verb(self) -> None:
+        v, n = self.vn
+        if v in LOAD_VERBS:
+            self.loading = list(LOAD_VERBS[v])
+            self.values = {}
+            return self._next_load()
+        base = v - 10 if 11 <= v <= 16 else v
+        self._display(base, n)
+        if v != base:
+            self.monitor = (base, n)
+            self.next_monitor = self.m.mct + round(Lay.MCT_PER_SECOND)
+        return None
+
+    def _display(self, base: int, n: int) -> None:
+        ncomp, scale, _ = NOUNS[n]
+        comps = DISPLAY_VERBS[base]
+        if comps is None:  # V06: decimal, every component
+            for k in range(ncomp):
+                self.regs[k] = self._decimal(n, k)
+            return
+        for r, k in enumerate(comps):
+            self.regs[r] = [" "] + list(f"{self._word(k):05o}")
+        if NOUNS[n][2] is None and base != 5:  # MCTBS: R3 keeps showing the address
+            self.regs[2] = [" "] + list(f"{self.address:05o}")
+
+    def _word(self, k: int) -> int:
+        return int(self.m.mem[(self.address + k) & 0o3777]) & M15
+
+    def _decimal(self, n: int, k: int) -> list[str]:
+        ncomp, scale, _ = NOUNS[n]
+        w = self._word(k)
+        if scale == "clock":
+            cs = ((self._word(0) & 0o37777) << 14) | (self._word(1) & 0o37777)
+            if k == 0:
+                val = cs // 360000
+            elif k == 1:
+                val = (cs // 6000) % 60
+            else:
+                val = cs % 6000   # seconds x 100: 0SS.SS
+            return ["+"] + list(f"{val:05d}")
+        signed = w - M15 if w & 0o40000 else w
+        if scale == "fraction":
+            val = round(abs(signed) / 16384 * 1e5)
+        elif scale == "whole":
+            val = abs(signed)
+        elif scale == "degrees":
+            val = round(w / 32768 * 36000)
+            signed = 1
+        else:
+            return [" "] + list(f"{w:05o}")
+        return ["-" if signed < 0 else "+"] + list(f"{min(val, 99999):05d}")
+
+    # --- loads -------------------------------------------------------------------------------------
+    def _next_load(self) -> None:
+        if not self.loading:
+            self._flash(False)
+            self.mode = None
+            return None
+        self.reg = self.loading[0]
+        self.mode, self.entry, self.sign = "data", "", ""
+        self.regs[self.reg] = [" "] * 6
+        self._flash(True)
+        return None
+
+    def _accept(self) -> None:
+        if self.sign and len(self.entry) != 5:  # decimal needs all five digits
+            return self._oprerr()
+        if not self.entry:
+            return self._oprerr()
+        if self.mode == "addr":
+            if self.sign:          # an address must be octal: alarm and recycle
+                self.entry, self.sign = "", ""
+                return self._oprerr()
+            self.address = int(self.entry, 8) & 0o3777
+            self.set_e(NOUNCADR, self.address)
+            self.regs[2] = [" "] + list(f"{self.address:05o}")
+            self.mode = None
+            self._flash(False)
+            return self._run_verb()
+        v, n = self.vn
+        k = self.loading.pop(0)
+        word = self._to_word(n, self.entry, self.sign)
+        if word is None:
+            self.loading.insert(0, k)
+            return self._oprerr()
+        self.set_e((XREG, YREG, ZREG)[k], word)
+        self.set_e((self.address + k) & 0o3777, word)
+        return self._next_load()
+
+    def _to_word(self, n: int, digits: str, sign: str):
+        if not sign:
+            return int(digits, 8) & M15
+        scale = NOUNS[n][1]
+        val = int(digits)
+        if scale == "fraction":
+            mag = round(val / 1e5 * 16384)
+        elif scale == "whole":
+            mag = val
+        elif scale == "degrees":
+            return round(val / 36000 * 32768) & M15
+        else:
+            return None
+        if mag > 0o37777:
+            return None
+        return (~mag & M15) if sign == "-" else mag
+
+    # --- the rest -------------------------------------------------------------------------------
+    def _change_program(self) -> None:
+        try:
+            p = int("".join(self.noun))
+        except ValueError:
+            return self._oprerr()
+        if p != 0:                  # only P00 exists yet
+            return self._oprerr()
+        self.mode = None
+        self._flash(False)
+        self.executive.enter_job(0o3000, self.address_of("GOTOP00H"), 0, vac=False)
+        return None
+
+    def _rset(self) -> None:
+        self._lamp(OPR_ERR, False)
+        for i in range(3):
+            self.set_e(C.FAILREG + i, 0)
+        lamps = self.e(C.DSPTAB + 11)
+        self.set_e(C.DSPTAB + 11, (lamps & ~C.PROG_LAMP) | 0o40000)
+        if self.display is not None:
+            self.display.start()     # re-send the whole display
+
+    def _oprerr(self) -> None:
+        self._lamp(OPR_ERR, True)
+
+    def _lamp(self, bit: int, on: bool) -> None:
+        ch = int(self.m.chan[0o11])
+        self.m.chan[0o11] = (ch | bit) if on else (ch & ~bit)
+
+    def _flash(self, on: bool) -> None:
+        self._lamp(VN_FLASH, on)
+
+    def _lamp_test(self) -> None:
+        """V35: every digit 8, every sign +, the lamps on, for 5 s (REF §9)."""
+        self.lamp_test_until = self.m.mct + round(5 * Lay.MCT_PER_SECOND)
+        self._saved = (list(self.verb), list(self.noun), [list(r) for r in self.regs])
+        self.verb, self.noun = ["8", "8"], ["8", "8"]
+        self.regs = [["+"] + ["8"] * 5 for _ in range(3)]
+        self._saved_prog = self.e(C.DSPTAB)
+        self.set_e(C.DSPTAB, ~((CODES["8"] << 5) | CODES["8"]) & M15)
+        self._saved_lamps = (int(self.m.chan[0o11]), self.e(C.DSPTAB + 11))
+        self._lamp(0o174, True)  # UPLINK ACTY, TEMP, KEY REL, V/N FLASH, OPR ERR
+        self.set_e(C.DSPTAB + 11, 0o40000 | 0o1777)
+
+    def tick(self) -> None:
+        """From T4RUPT: the end of a lamp test, monitor refreshes (once a second)."""
+        now = self.m.mct
+        if self.lamp_test_until is not None and now >= self.lamp_test_until:
+            self.lamp_test_until = None
+            self.verb, self.noun, self.regs = self._saved
+            ch, lamps = self._saved_lamps
+            self.m.chan[0o11] = (int(self.m.chan[0o11]) & ~0o174) | (ch & 0o174)
+            self.set_e(C.DSPTAB + 11, lamps | 0o40000)
+            p = self._saved_prog
+            self.set_e(C.DSPTAB, (~p & M15) if not p & 0o40000 else p)
+            self._show()
+        if self.monitor is not None and now >= self.next_monitor and self.mode is None:
+            self._display(*self.monitor)
+            self.next_monitor = now + round(Lay.MCT_PER_SECOND)
+            self._show()
+
+    # --- the display ---------------------------------------------------------------------------
+    def _show(self) -> None:
+        """Put VERB, NOUN and R1-R3 into DSPTAB +1..+10 (rows 10..1), pending where changed;
+        VERBREG/NOUNREG/DSPCOUNT mirror the entry state."""
+        r1, r2, r3 = self.regs
+        rows = [
+            (self.verb[0], self.verb[1], False),          # DSPTAB+1: row 10, VERB
+            (self.noun[0], self.noun[1], False),          # +2: row 9, NOUN
+            (" ", r1[1], False),                          # +3: row 8, R1D1
+            (r1[2], r1[3], r1[0] == "+"),                 # +4: row 7, R1D2-3, R1 +
+            (r1[4], r1[5], r1[0] == "-"),                 # +5: row 6, R1D4-5, R1 -
+            (r2[1], r2[2], r2[0] == "+"),                 # +6: row 5, R2D1-2, R2 +
+            (r2[3], r2[4], r2[0] == "-"),                 # +7: row 4, R2D3-4, R2 -
+            (r2[5], r3[1], False),                        # +8: row 3, R2D5, R3D1
+            (r3[2], r3[3], r3[0] == "+"),                 # +9: row 2, R3D2-3, R3 +
+            (r3[4], r3[5], r3[0] == "-"),                 # +10: row 1, R3D4-5, R3 -
+        ]
+        for i, (a, b, flag) in enumerate(rows, start=1):
+            data = (0o2000 if flag else 0) | (CODES[a] << 5) | CODES[b]
+            cur = self.e(C.DSPTAB + i)
+            sent = (~cur & 0o3777) if cur & 0o40000 else cur
+            if sent != data or cur & 0o40000:
+                self.set_e(C.DSPTAB + i, ~data & M15)
+        for addr, field in ((VERBREG, self.verb), (NOUNREG, self.noun)):
+            txt = "".join(field).strip()
+            self.set_e(addr, int(txt) if txt.isdigit() else 0)

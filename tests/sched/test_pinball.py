@@ -1,0 +1,110 @@
+"""PINBALL on the project rope, through the DSKY device only (keys on channel 15 + KEYRUPT1,
+the display from the relay words T4RUPT sends on channel 10 and the channel-11 lamps): the
+issue's transcripts.  REF §9: VERB/NOUN two digits; +/- decimal (5 digits) or octal; OPR ERR on
+illegal input; RSET clears it, the PROG lamp and FAILREG; V35 lamp test; V16N36 the clock;
+V37 change program; V05N09 alarm codes; machine-address nouns ask for the address in R3."""
+
+from agc.devices.dsky import Dsky
+from agc.system import LGC
+
+
+def booted():
+    lgc = LGC.system()                   # cold start: 1107, fresh start, P00
+    dsky = Dsky(lgc)
+    lgc.run(seconds=2.0)
+    return lgc, dsky
+
+
+def on(d, lamp):
+    """A lamp is on: lit, or in its flashing cycle (OPR ERR, KEY REL and V/N flash)."""
+    return lamp in d.lamps or lamp in d.flashing
+
+
+def keys(lgc, dsky, text, settle=1.5):
+    dsky.key_sequence(text)
+    lgc.run(seconds=settle)              # T4RUPT sends one row every 120 ms
+    return dsky.poll()
+
+
+def test_v35_lamp_test_then_back():
+    lgc, dsky = booted()
+    d = keys(lgc, dsky, "V35E")
+    assert (d.prog, d.verb, d.noun) == ("88", "88", "88")
+    assert d.r1 == d.r2 == d.r3 == "+88888"
+    assert {"TEMP", "UPLINK ACTY", "PROG"} <= d.lamps
+    assert all(on(d, x) for x in ("OPR ERR", "KEY REL", "VERB/NOUN FLASH"))
+    lgc.run(seconds=5.0)
+    d = dsky.poll()
+    assert d.prog == "00" and not on(d, "OPR ERR") and not on(d, "VERB/NOUN FLASH")
+
+
+def test_v16n36_shows_the_clock_counting():
+    lgc, dsky = booted()
+    d1 = keys(lgc, dsky, "V16N36E")
+    assert (d1.verb, d1.noun) == ("16", "36")
+    assert d1.r1 == "+00000" and d1.r2 == "+00000"        # hours, minutes
+    s1 = int(d1.r3[1:])                                    # seconds x 100
+    lgc.run(seconds=3.0)
+    s2 = int(dsky.poll().r3[1:])
+    assert 250 <= s2 - s1 <= 350                           # it counts (updated every second)
+    t = lgc.read("TIME1")
+    assert abs(s2 - t) <= 150                              # and it is TIME1 (cs) it shows
+
+
+def test_v37_00_goes_to_p00_and_a_missing_program_is_opr_err():
+    lgc, dsky = booted()
+    d = keys(lgc, dsky, "V37E00E")
+    assert d.prog == "00" and not on(d, "OPR ERR") and lgc.read("MODREG") == 0
+    d = keys(lgc, dsky, "V37E63E")                         # no P63 in this rope yet
+    assert on(d, "OPR ERR")
+
+
+def test_v21n01_octal_and_decimal_loads_then_v01_and_v05_display():
+    lgc, dsky = booted()
+    d = keys(lgc, dsky, "V21N01E")
+    assert on(d, "VERB/NOUN FLASH")                    # the address is requested
+    d = keys(lgc, dsky, "1100E")
+    assert on(d, "VERB/NOUN FLASH")                    # now R1's data
+    d = keys(lgc, dsky, "12345E")
+    assert not on(d, "VERB/NOUN FLASH")
+    assert lgc.machine.mem[0o1100] == 0o12345              # octal: the word itself
+    keys(lgc, dsky, "V21N01E1101E+25000E")                 # decimal fraction .25000
+    assert lgc.machine.mem[0o1101] == 0o10000
+    keys(lgc, dsky, "V21N01E1102E-50000E")                 # -.5
+    assert lgc.machine.mem[0o1102] == 0o57777
+    d = keys(lgc, dsky, "V01N01E1100E")
+    assert (d.verb, d.noun, d.r1, d.r3) == ("01", "01", " 12345", " 01100")
+    d = keys(lgc, dsky, "V05N01E1100E")
+    assert (d.r1, d.r2, d.r3) == (" 12345", " 10000", " 57777")
+    d = keys(lgc, dsky, "V06N01E1100E")
+    assert (d.r2, d.r3) == ("+25000", "-50000")
+
+
+def test_illegal_input_is_opr_err_and_rset_clears_it():
+    lgc, dsky = booted()
+    assert on(keys(lgc, dsky, "V99E"), "OPR ERR")      # no such verb
+    assert not on(keys(lgc, dsky, "R"), "OPR ERR")
+    assert on(keys(lgc, dsky, "V01N77E"), "OPR ERR")   # no such noun
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "5"), "OPR ERR")         # a digit with nothing asked
+    keys(lgc, dsky, "R")
+    d = keys(lgc, dsky, "V21N01E1100E+1234E")              # decimal needs 5 digits
+    assert on(d, "OPR ERR") and on(d, "VERB/NOUN FLASH")   # still asking
+    d = keys(lgc, dsky, "R5E")                             # the fifth digit completes it
+    assert not on(d, "VERB/NOUN FLASH")
+    assert lgc.machine.mem[0o1100] == round(0.12345 * 16384)
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "V21N01E1100E8"), "OPR ERR")     # 8 is not octal
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "V21N01E+"), "OPR ERR")           # the address is octal
+
+
+def test_v05n09_after_a_forced_alarm_and_rset():
+    lgc, dsky = booted()
+    d = keys(lgc, dsky, "V05N09E")
+    assert d.r1 == " 01107" and "PROG" in d.lamps          # the cold start's alarm
+    d = keys(lgc, dsky, "R")
+    assert "PROG" not in d.lamps and lgc.read("FAILREG") == 0
+    lgc.os.restarts.alarm(0o1520)                          # a program alarm (V37 not permitted)
+    d = keys(lgc, dsky, "V05N09E")
+    assert (d.r1, d.r2, d.r3) == (" 01520", " 00000", " 00000") and "PROG" in d.lamps
