@@ -284,8 +284,15 @@ def cmd_asm(args) -> int:
 
 def cmd_dsky(args) -> int:
     from .devices.wire import WireServer
+    from .system import SYSTEM_SOURCE
 
-    lgc = _make_lgc(args.rope, "kernel", not args.no_alarms)
+    system = args.rope is None and not args.demo
+    lgc = _make_lgc(str(SYSTEM_SOURCE) if system else args.rope, "kernel", not args.no_alarms)
+    pad = args.pad if args.pad is not None else (str(SYSTEM_DEMO_PAD) if system else None)
+    if pad is not None:
+        if lgc.os is None:
+            raise AgcError("--pad needs a rope assembled from source (.agc)")
+        lgc.load_pad(pad)
     server = None
     if args.headless or not args.no_wire:
         try:
@@ -358,7 +365,10 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--force", action="store_true", help="write even if a bank checksum is wrong")
     b.set_defaults(func=cmd_binsource)
     k = sub.add_parser("dsky", help="run a rope with the DSKY on the community's socket wire")
-    k.add_argument("rope", nargs="?", help="rope image (.bin/.binsource); default: the demo rope")
+    k.add_argument("rope", nargs="?", help="rope image (.bin/.binsource) or source (.agc); "
+                   "default: the project rope (its PINBALL answers the keys)")
+    k.add_argument("--demo", action="store_true", help="the hand-encoded demonstration rope")
+    k.add_argument("--pad", help="pad load (TOML) to apply first (.agc ropes)")
     k.add_argument("--headless", action="store_true", help="no terminal UI: serve the socket only")
     k.add_argument("--host", default="127.0.0.1")
     k.add_argument("--port", type=int, default=19797, help="TCP port (LM 19797, CM 19697)")

@@ -75,3 +75,27 @@ def test_status_line_shows_the_duty_cycle_of_the_native_operating_layer():
     duty = float(text.split()[1].rstrip("%"))
     assert 35.0 < duty < 65.0
     assert DskyApp(LGC.demo(), speed=1.0)._duty() == ""   # no operating layer: nothing shown
+
+
+def test_v16n36_on_the_project_rope_shows_the_clock_running():
+    # the "a person can run agc dsky, key V16N36E and watch the clock run"
+    lgc = LGC.system()
+    lgc.load_pad("erasable_loads/system_demo.toml")
+    app = DskyApp(lgc, speed=8.0)
+
+    async def go():
+        async with app.run_test(size=(80, 24)) as pilot:
+            await pilot.pause(0.2)
+            await pilot.press("v", "1", "6", "n", "3", "6", "e")
+            seen = []
+            for _ in range(300):
+                await pilot.pause(0.05)
+                panel = str(app.query_one("#panel").render())
+                if "16" in panel and "36" in panel and "+00" in panel:
+                    seen.append(panel)
+                    if len({p for p in seen}) >= 2:  # the seconds changed on the screen
+                        break
+            return seen
+
+    seen = _run(go())
+    assert len(set(seen)) >= 2, "the clock did not run on the screen"
