@@ -266,11 +266,8 @@ class Interpreter:
                 a = (~word & M15) - 1
                 self.edop = (a >> 7) & 0o177
                 code = a & 0o177
-                pos = "left" if self.edop else "single"
-            else:
-                pos = "right"
             try:
-                entry = self._dispatch(code, pos)
+                entry = self._dispatch(code)
             except _Exit:
                 self._charge(COST["EXIT"])
                 self.ops_done += 1
@@ -395,7 +392,7 @@ class Interpreter:
         return where, DIRECT_DELTA[kind], w - 1
 
     # --- dispatch ---------------------------------------------------------------------------------
-    def _dispatch(self, code: int, pos: str) -> int:
+    def _dispatch(self, code: int) -> int:
         if code & 1:
             return self._addressed(code)
         if code & 2:
@@ -894,19 +891,11 @@ class _Exit(Exception):
 
 def default_ops() -> dict:
     """The arithmetic routines, by op name (scalar, vector and trig modules)."""
-    from . import scalar
+    from . import scalar, trig, vector
 
     ops = dict(scalar.OPS)
     ops["SHORT"] = scalar.short_shift
     ops["GSHIFT"] = scalar.general_shift
-    try:
-        from . import vector
-        ops.update(getattr(vector, "OPS", {}))
-    except ImportError:
-        pass
-    try:
-        from . import trig
-        ops.update(getattr(trig, "OPS", {}))
-    except ImportError:
-        pass
+    ops.update(vector.OPS)
+    ops.update(trig.OPS)
     return ops
