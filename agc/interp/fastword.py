@@ -31,8 +31,66 @@ from __future__ import annotations
 from agc.jit import kernel
 from agc.word import dp_from_float
 
+from . import regs as _regs
+
 __all__ = ["dmpsub", "dsqsub", "das", "tpsum", "dotsub", "vsqsub", "vxv", "sine", "sqrtsub",
            "unitdv"]
+
+
+# --- the steps the word-level kernels are made of (numba inlines them where they are called) --
+@kernel(inline=True)
+def _mag(w):
+    """A 15-bit word as (magnitude, negative)."""
+    if w & 0o40000:
+        return 0o77777 - w, True
+    return w, False
+
+
+@kernel(inline=True)
+def _mp16(ma, sa, mk, sk):
+    """MP from the magnitudes and signs of A (ma, sa) and K (mk, sk): the product's (hi, lo)
+    as 16-bit values, negative when the signs differ and K is not +-0."""
+    p = ma * mk
+    if sa != sk and mk:
+        return 0o177777 - (p >> 14), 0o177777 - (p & 0o37777)
+    return p >> 14, p & 0o37777
+
+
+@kernel(inline=True)
+def _das16(hi, lo, a, l):  # noqa: E741
+    """DAS on 16-bit values: (hi, lo) + (a, l), the low sum's overflow carried into the high
+    sum.  Returns (hi, lo): hi the raw 16-bit sum (its overflow kept, for ``_carry``), lo the
+    corrected low word as a 16-bit value."""
+    lo += l
+    if lo > 0o177777:
+        lo -= 0o177777
+    hi += a
+    if hi > 0o177777:
+        hi -= 0o177777
+    t = lo & 0o140000
+    if t == 0o040000:
+        lo &= 0o37777
+        hi += 1
+        if hi > 0o177777:
+            hi -= 0o177777
+    elif t == 0o100000:
+        lo |= 0o140000
+        hi += 0o177776
+        if hi > 0o177777:
+            hi -= 0o177777
+    return hi, lo
+
+
+@kernel(inline=True)
+def _carry(hi):
+    """A DAS's high sum -> (A, hi): A its net overflow as the DAS leaves it in A (+1, -1 =
+    177776, or +0), hi the sum corrected (the word wraps) as a 16-bit value."""
+    t = hi & 0o140000
+    if t == 0o040000:
+        return 1, hi & 0o37777
+    if t == 0o100000:
+        return 0o177776, hi | 0o140000
+    return 0, hi
 
 
 @kernel
@@ -40,120 +98,24 @@ def dmpsub(m0, m1, x0, x1):
     """DMPSUB: (m0, m1) x (x0, x1) -> the TP words (p0, p1, p2), exactly as the flight
     sequence: minor x minor keeps its high word only; x1*m0 and m1*x0 are added with DAS into
     (p1, p2); the carry out of p1 and x0*m0 are then added with DAS into (p0, p1)."""
-    # magnitudes and signs of the four words
-    if m0 & 0o40000:
-        a0 = 0o77777 - m0
-        s0 = True
-    else:
-        a0 = m0
-        s0 = False
-    if m1 & 0o40000:
-        a1 = 0o77777 - m1
-        s1 = True
-    else:
-        a1 = m1
-        s1 = False
-    if x0 & 0o40000:
-        b0 = 0o77777 - x0
-        t0 = True
-    else:
-        b0 = x0
-        t0 = False
-    if x1 & 0o40000:
-        b1 = 0o77777 - x1
-        t1 = True
-    else:
-        b1 = x1
-        t1 = False
-
-    # MP m1, x1: high word h (16-bit)
-    h = (a1 * b1) >> 14
-    if s1 != t1 and b1:
-        h = 0o177777 - h
-    # MP x1, m0 -> (hi, lo); DAS (0, h) += (hi, lo).  The high sum cannot overflow (|hi| <=
-    # 16382, plus at most one carry), so its 16-bit value is already a corrected word.
-    p = b1 * a0
-    if t1 != s0 and a0:
-        hi = 0o177777 - (p >> 14)
-        lo = 0o177777 - (p & 0o37777)
-    else:
-        hi = p >> 14
-        lo = p & 0o37777
-    lo += h
-    if lo > 0o177777:
-        lo -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        lo &= 0o37777
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        lo |= 0o140000
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    # MP m1, x0 -> (hi2, lo2); DAS (hi, lo) += (hi2, lo2), keeping the carry out
-    p = a1 * b0
-    if s1 != t0 and b0:
-        hi2 = 0o177777 - (p >> 14)
-        lo2 = 0o177777 - (p & 0o37777)
-    else:
-        hi2 = p >> 14
-        lo2 = p & 0o37777
-    lo += lo2
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi += hi2
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        lo &= 0o37777
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        lo |= 0o140000
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
+    a0, s0 = _mag(m0)
+    a1, s1 = _mag(m1)
+    b0, t0 = _mag(x0)
+    b1, t1 = _mag(x1)
+    h, _ = _mp16(a1, s1, b1, t1)                    # MP m1, x1: the high word only
+    # MP x1, m0; DAS (+0, h) += it.  The high sum cannot overflow (|hi| <= 16382, plus at most
+    # one carry), so its 16-bit value is already a corrected word.
+    hi, lo = _mp16(b1, t1, a0, s0)
+    hi, lo = _das16(hi, lo, 0, h)
+    # MP m1, x0; DAS into (hi, lo), keeping the carry out
+    hi2, lo2 = _mp16(a1, s1, b0, t0)
+    hi, lo = _das16(hi, lo, hi2, lo2)
     p2 = lo
-    t = hi & 0o140000
-    if t == 0o040000:                               # carry +1; the word wraps
-        carry = 1
-        hi &= 0o37777
-    elif t == 0o100000:                             # carry -1
-        carry = 0o177776
-        hi |= 0o140000
-    else:
-        carry = 0
-    # MP m0, x0 -> (hi3, lo3); DAS (carry, hi) += (hi3, lo3); the final overflow is dropped
-    p = a0 * b0
-    if s0 != t0 and b0:
-        hi3 = 0o177777 - (p >> 14)
-        lo3 = 0o177777 - (p & 0o37777)
-    else:
-        hi3 = p >> 14
-        lo3 = p & 0o37777
-    lo = hi + lo3
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi = hi3 + carry
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    return ((hi & 0o37777) | ((hi >> 1) & 0o40000),
-            (lo & 0o37777) | ((lo >> 1) & 0o40000),
-            (p2 & 0o37777) | ((p2 >> 1) & 0o40000))
+    carry, hi = _carry(hi)
+    # MP m0, x0; DAS (carry, hi) += it; the final overflow is dropped
+    hi3, lo3 = _mp16(a0, s0, b0, t0)
+    hi, lo = _das16(hi3, hi, carry, lo3)
+    return _oc(hi), _oc(lo), _oc(p2)
 
 
 @kernel
@@ -161,115 +123,27 @@ def dsqsub(m0, m1):
     """DSQSUB: (m0, m1)^2 -> the TP words: minor^2 (high word only) into the low word, the
     cross product doubled with DDOUBL (its high word keeping a 16-bit overflow) added with DAS,
     then major^2 with the carry.  Squares are positive, so their words are too."""
-    if m0 & 0o40000:
-        a0 = 0o77777 - m0
-        s0 = True
-    else:
-        a0 = m0
-        s0 = False
-    if m1 & 0o40000:
-        a1 = 0o77777 - m1
-        s1 = True
-    else:
-        a1 = m1
-        s1 = False
-    h = (a1 * a1) >> 14
-    # MP m1, m0, then DDOUBL: each 16-bit value added to itself (end-around carry)
-    p = a1 * a0
-    if s1 != s0 and a0:
-        hi = 0o177777 - (p >> 14)
-        lo = 0o177777 - (p & 0o37777)
-    else:
-        hi = p >> 14
-        lo = p & 0o37777
-    lo += lo
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi += hi
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        lo &= 0o37777
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        lo |= 0o140000
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    # DAS (+0, h) += (hi, lo)
-    lo += h
-    if lo > 0o177777:
-        lo -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        lo &= 0o37777
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        lo |= 0o140000
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
+    a0, s0 = _mag(m0)
+    a1, s1 = _mag(m1)
+    h, _ = _mp16(a1, s1, a1, s1)
+    hi, lo = _mp16(a1, s1, a0, s0)                  # MP m1, m0
+    hi, lo = _das16(hi, lo, hi, lo)                 # DDOUBL
+    hi, lo = _das16(hi, lo, 0, h)                   # DAS (+0, h) += (hi, lo)
     p2 = lo
-    t = hi & 0o140000
-    if t == 0o040000:
-        carry = 1
-        hi &= 0o37777
-    elif t == 0o100000:
-        carry = 0o177776
-        hi |= 0o140000
-    else:
-        carry = 0
-    # DAS (carry, hi) += MP m0, m0 (positive)
-    p = a0 * a0
-    lo = hi + (p & 0o37777)
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi = (p >> 14) + carry
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    return ((hi & 0o37777) | ((hi >> 1) & 0o40000),
-            (lo & 0o37777) | ((lo >> 1) & 0o40000),
-            (p2 & 0o37777) | ((p2 >> 1) & 0o40000))
+    carry, hi = _carry(hi)
+    hi3, lo3 = _mp16(a0, s0, a0, s0)                # DAS (carry, hi) += MP m0, m0
+    hi, lo = _das16(hi3, hi, carry, lo3)
+    return _oc(hi), _oc(lo), _oc(p2)
 
 
 @kernel
 def das(k0, k1, a, l):  # noqa: E741
     """DAS: the words (k0, k1) += the 16-bit (A, L); returns (k0', k1', A') with A' the net
     overflow of the high sum as A holds it (+1, -1 = 177776, or +0).  The same contract as the
-    reference ``_das`` of ``scalar`` and ``vector``."""
-    lo = l + ((k1 & 0o77777) | ((k1 << 1) & 0o100000))
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi = a + ((k0 & 0o77777) | ((k0 << 1) & 0o100000))
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    t = hi & 0o140000
-    return ((hi & 0o37777) | ((hi >> 1) & 0o40000),
-            (lo & 0o37777) | ((lo >> 1) & 0o40000),
-            1 if t == 0o040000 else (0o177776 if t == 0o100000 else 0))
+    reference ``regs._das``."""
+    hi, lo = _das16(_sx(k0), _sx(k1), a, l)
+    carry, hi = _carry(hi)
+    return _oc(hi), _oc(lo), carry
 
 
 @kernel
@@ -278,36 +152,9 @@ def tpsum(k0, k1, k2, x0, x1, x2):
     the DAS carry.  Returns (A, w1, w2): A the 16-bit sum of the majors (overflow kept, for the
     caller's test), w1, w2 the summed minor words.  (Ones'-complement addition is commutative
     and associative, zeros included, so the order of the three major terms does not matter.)"""
-    lo = ((x2 & 0o77777) | ((x2 << 1) & 0o100000)) + ((k2 & 0o77777) | ((k2 << 1) & 0o100000))
-    if lo > 0o177777:
-        lo -= 0o177777
-    hi = ((x1 & 0o77777) | ((x1 << 1) & 0o100000)) + ((k1 & 0o77777) | ((k1 << 1) & 0o100000))
-    if hi > 0o177777:
-        hi -= 0o177777
-    t = lo & 0o140000
-    if t == 0o040000:
-        hi += 1
-        if hi > 0o177777:
-            hi -= 0o177777
-    elif t == 0o100000:
-        hi += 0o177776
-        if hi > 0o177777:
-            hi -= 0o177777
-    t = hi & 0o140000
-    a = ((x0 & 0o77777) | ((x0 << 1) & 0o100000)) + ((k0 & 0o77777) | ((k0 << 1) & 0o100000))
-    if a > 0o177777:
-        a -= 0o177777
-    if t == 0o040000:
-        a += 1
-        if a > 0o177777:
-            a -= 0o177777
-    elif t == 0o100000:
-        a += 0o177776
-        if a > 0o177777:
-            a -= 0o177777
-    return (a,
-            (hi & 0o37777) | ((hi >> 1) & 0o40000),
-            (lo & 0o37777) | ((lo >> 1) & 0o40000))
+    hi, lo = _das16(_sx(k1), _sx(k2), _sx(x1), _sx(x2))
+    carry, hi = _carry(hi)
+    return _add(_add(_sx(x0), _sx(k0)), carry), _oc(hi), _oc(lo)
 
 
 # ============================================================================================
@@ -361,45 +208,13 @@ def vxv(u0, u1, v0, v1, w0, w1, x0, x1, y0, y1, z0, z1):
     return p0, p1, g2, q0, q1, r0, r1, ovz, ovy, ovx
 
 
-# --- word helpers for the kernels below (as in ``vector``; numba inlines them) ---------------
-@kernel
-def _sx(w):
-    return (w & 0o77777) | ((w << 1) & 0o100000)
-
-
-@kernel
-def _oc(v):
-    return (v & 0o37777) | ((v >> 1) & 0o40000)
-
-
-@kernel
-def _add(a, b):
-    s = a + b
-    if s > 0o177777:
-        s -= 0o177777
-    return s
-
-
-@kernel
-def _ovf(v):
-    t = v & 0o140000
-    if t == 0o040000:
-        return 1
-    if t == 0o100000:
-        return -1
-    return 0
-
-
-@kernel
-def _cls(w):
-    """CCS class of a 15-bit word: 0 > +0, 1 = +0, 2 < -0, 3 = -0."""
-    if w == 0:
-        return 1
-    if w == 0o77777:
-        return 3
-    if w & 0o40000:
-        return 2
-    return 0
+# --- word helpers for the kernels below: ``regs``'s primitives compiled (numba inlines them),
+# and kernel forms of the others (``regs._mp`` and ``regs._dv`` call helpers numba cannot) ---
+_sx = kernel(inline=True)(_regs._sx)
+_oc = kernel(inline=True)(_regs._oc)
+_add = kernel(inline=True)(_regs._add)
+_ovf = kernel(_regs._ovf)
+_cls = kernel(_regs._ccs)
 
 
 @kernel

@@ -39,9 +39,11 @@ Facts of the flight code worth knowing (all checked against the oracle recording
 from __future__ import annotations
 
 from .context import MODE_DP, OpContext
-# DMPSUB / DSQSUB as numba kernels; ``_dmpsub`` and the body of ``_dsq_ref`` below are their
-# register-level reference (tests/interp/test_fast_words.py)
+# DMPSUB / DSQSUB as numba kernels; ``_dmpsub`` and ``_dsq_ref`` below are their register-level
+# reference (through ``regs``; tests/interp/test_fast_words.py)
 from .fastword import dmpsub as _fdmpsub, dsqsub as _fdsqsub
+from .regs import _add, _ccs, _das, _ddoubl, _dim, _dv, _incr, _mp, _oc, _ovf, _pm1, _sx
+from .regs import _dmpsub as _dmpsub_words, _dsqsub as _dsqsub_words
 
 __all__ = [
     "dad", "dsu", "bdsu", "tad", "dmp", "dmpr", "ddv", "bddv", "sign", "dsq", "round_",
@@ -67,180 +69,8 @@ _MPACSHR = 27       # MPACSHR: TP shift right by multiplies, to DANZIG
 _TC_Q = 2           # TC Q: the TC, then the return word executed at Q
 
 
-# ============================================================================================
-# machine-level primitives (REF §1, §3).  A-register values are 16-bit, memory words 15-bit.
-# ============================================================================================
-def _sx(w):
-    """15-bit word -> 16-bit register value (bit 15 copied into bit 16)."""
-    return (w & _M15) | ((w << 1) & 0o100000)
-
-
-def _oc(v):
-    """16-bit value -> 15-bit word as stored (bit 16 becomes bit 15)."""
-    return (v & 0o37777) | ((v >> 1) & 0o40000)
-
-
-def _add(a, b):
-    """16-bit ones'-complement add with end-around carry."""
-    s = a + b
-    if s > _M16:
-        s = (s + 1) & _M16
-    return s
-
-
-def _ovf(v):
-    """+1 / -1 / 0: the overflow of a 16-bit value."""
-    t = v & 0o140000
-    if t == 0o040000:
-        return 1
-    if t == 0o100000:
-        return -1
-    return 0
-
-
-def _pm1(o):
-    """A after TS on overflow o (+1 / -1)."""
-    return 1 if o > 0 else 0o177776
-
-
-def _val(w):
-    """Signed value of a 15-bit word."""
-    return -(w ^ _M15) if w & 0o40000 else w
-
-
-def _mp(a, k):
-    """MP: (A, L) = A x K as two 15-bit words; ``a`` a 16-bit A (corrected first), ``k`` a word.
-
-    K = +-0 gives (+0, +0); A = +-0 gives (-0, -0) if the signs differ, else (+0, +0)."""
-    a = _oc(a)
-    if k == 0 or k == _M15:
-        return 0, 0
-    if a == 0 or a == _M15:
-        if (a == 0) == bool(k & 0o40000):
-            return _M15, _M15
-        return 0, 0
-    p = _val(a) * _val(k)
-    if p >= 0:
-        return p >> 14, p & 0o37777
-    p = -p
-    return (p >> 14) ^ _M15, (p & 0o37777) ^ _M15
-
-
-def _das(hi, lo, a, l):
-    """DAS: words (hi, lo) += (A, L); returns (hi', lo', A') with A' = +-1/0 the high overflow."""
-    s_lo = _add(l, _sx(lo))
-    s_hi = _add(a, _sx(hi))
-    o = _ovf(s_lo)
-    if o > 0:
-        s_hi = _add(s_hi, 1)
-    elif o < 0:
-        s_hi = _add(s_hi, 0o177776)
-    o = _ovf(s_hi)
-    return _oc(s_hi), _oc(s_lo), (1 if o > 0 else (0o177776 if o < 0 else 0))
-
-
-def _ddoubl(a, l):
-    """DDOUBL: (A, L) doubled, A keeping its overflow (16 bits), L corrected."""
-    s_lo = _add(l, l)
-    s_hi = _add(a, a)
-    o = _ovf(s_lo)
-    if o > 0:
-        s_hi = _add(s_hi, 1)
-    elif o < 0:
-        s_hi = _add(s_hi, 0o177776)
-    return s_hi, _sx(_oc(s_lo))
-
-
-def _incr(w):
-    return _oc(_add(1, _sx(w)))
-
-
-def _dim(w):
-    if w == 0 or w == _M15:
-        return w
-    return w - 1 if not w & 0o40000 else w + 1
-
-
-def _dv_hardware(a, l, d):
-    """The register-level model of the divide sequence for operands REF §3 calls nonsense."""
-    ds = a & 0o100000
-    if ds == 0:
-        a = (~a) & _M16
-    if a == _M16:
-        ds = l & 0o100000
-    if ds != 0:
-        l = (~l) & _M16
-    l = _add(l, 0o40000)
-    if _ovf(l) != 1:
-        a = _add(a, 1)
-    rem = a
-    dvs = d & 0o100000
-    if dvs != 0:
-        d = (~d) & _M16
-    qs = l & 0o100000
-    quo = qs | ((l & 0o37777) << 1) | (qs >> 15)
-    for _ in range(14):
-        quo = (quo << 1) & _M16
-        rs = rem & 0o100000
-        rem = rs | ((rem & 0o37777) << 1)
-        if (quo & 0o100000) == 0:
-            rem |= rs >> 15
-        s = _add(rem, d)
-        if s & 0o100000:
-            quo |= 1
-            rem = s
-    a = qs | (quo & _M15)
-    ra = ((~a) & _M16) if ds != dvs else a
-    rl = rem if ds != 0 else ((~rem) & _M16)
-    return ra, _sx(_oc(rl))
-
-
-def _dv(a, l, k):
-    """DV: (A, L) / K (K a memory word); returns (A, L) 16-bit (REF §3 DV)."""
-    a15 = _oc(a)
-    l15 = l & _M15
-    hi, lo = a15, l15
-    if a15 == 0 or a15 == _M15:
-        hi = _M15 if l15 & 0o40000 else 0
-    elif (l15 ^ a15) & 0o40000:
-        if l15 == 0 or l15 == _M15:
-            lo = _M15 if a15 & 0o40000 else 0
-        else:
-            mh = (a15 ^ _M15 if a15 & 0o40000 else a15) - 1
-            ml = 0o40000 - (l15 ^ _M15 if l15 & 0o40000 else l15)
-            hi, lo = ((mh ^ _M15, ml ^ _M15) if a15 & 0o40000 else (mh, ml))
-    abs_a = hi ^ _M15 if hi & 0o40000 else hi
-    abs_l = lo ^ _M15 if lo & 0o40000 else lo
-    abs_k = k ^ _M15 if k & 0o40000 else k
-    if abs_a > abs_k or (abs_a == abs_k and abs_l != 0):
-        return _dv_hardware(a, l, _sx(k))
-    if abs_a == 0 and abs_l == 0:
-        if (l15 & 0o40000) == (k & 0o40000):
-            return _sx(0o37777 if abs_k == 0 else 0), l
-        return _sx(0o40000 if abs_k == 0 else _M15), l
-    if abs_a == abs_k:
-        return _sx(0o37777 if hi == k else 0o40000), _sx(hi)
-    mag = abs_a * 0o40000 + abs_l
-    neg_n = bool(hi & 0o40000)
-    neg_d = bool(k & 0o40000)
-    qm, rm = divmod(mag, abs_k)
-    q = qm if neg_n == neg_d else qm ^ _M15
-    if rm == 0:
-        r = _M16 if neg_n else 0
-    else:
-        r = _sx(rm ^ _M15 if neg_n else rm)
-    return _sx(q), r
-
-
-def _ccs(w):
-    """CCS branch of a 15-bit word: 0 >0, 1 +0, 2 <0, 3 -0."""
-    if w == 0:
-        return 1
-    if w == _M15:
-        return 3
-    return 2 if w & 0o40000 else 0
-
-
+# The machine-level primitives (REF §1, §3; A-register values 16-bit, memory words 15-bit)
+# are those of ``regs``.
 # ============================================================================================
 # shared routines
 # ============================================================================================
@@ -336,15 +166,7 @@ def _roundsub(c):
 def _dmpsub(c, y0, y1):
     """DMPSUB: TP MPAC := DP MPAC x (y0, y1), partial products accumulated with DAS."""
     m = c.mpac
-    m0, m1 = m[0], m[1]
-    h, _ = _mp(_sx(m1), y1)                         # minor x minor: high half only
-    p_hi, p_lo = _mp(_sx(y1), m0)                   # major x minor
-    mid, low, _ = _das(0, h, _sx(p_hi), _sx(p_lo))
-    p_hi, p_lo = _mp(_sx(m1), y0)                   # minor x major
-    mid, low, carry = _das(mid, low, _sx(p_hi), _sx(p_lo))
-    p_hi, p_lo = _mp(_sx(m0), y0)                   # major x major
-    hi, mid, _ = _das(_oc(carry), mid, _sx(p_hi), _sx(p_lo))
-    m[0], m[1], m[2] = hi, mid, low
+    m[0], m[1], m[2] = _dmpsub_words(m[0], m[1], y0, y1)
 
 
 def _tpagree(c):
@@ -464,14 +286,7 @@ def dsq(c: OpContext) -> None:
 def _dsq_ref(c: OpContext) -> None:
     """DSQ, register level (the reference of ``dsq``)."""
     m = c.mpac
-    m0, m1 = m[0], m[1]
-    low, _ = _mp(_sx(m1), m1)
-    p_hi, p_lo = _mp(_sx(m1), m0)
-    a, l = _ddoubl(_sx(p_hi), _sx(p_lo))
-    mid, low, carry = _das(0, low, a, l)
-    p_hi, p_lo = _mp(_sx(m0), m0)
-    hi, mid, _ = _das(_oc(carry), mid, _sx(p_hi), _sx(p_lo))
-    m[0], m[1], m[2] = hi, mid, low
+    m[0], m[1], m[2] = _dsqsub_words(m[0], m[1])
     c.cost += _UNARY + 1 + _DSQSUB + 1
 
 
@@ -657,7 +472,7 @@ def _divide(c, b0, b1, cost):
     # GENDDV
     a, l = _dv(_sx(m[0]), _sx(m[1]), b0)
     q, r = _oc(a), _oc(l)
-    p_hi, _ = _mp(_sx(q) ^ _M16, b1)
+    p_hi, _ = _mp(q ^ _M15, b1)
     a = _add(_sx(p_hi), _sx(r))
     cost += 3 + 7 + 3 + 2 + 4 + 2 + 2               # DXCH, DV, DXCH, CS, MP, AD, OVSK
     if _ovf(a):
@@ -818,8 +633,8 @@ def _shift_right(c, n, rounded):
         m[0] = h
         m[1], m[2], _ = _das(l, hi2, _sx(h1), _sx(l1))
         return _MPACSHR
-    h2, _ = _mp(_sx(m[2]), bit)
-    h1, l1 = _mp(_sx(m[1]), bit)
+    h2, _ = _mp(m[2], bit)
+    h1, l1 = _mp(m[1], bit)
     m1 = h1
     a = _add(_sx(h2), _sx(l1))
     a = _add(a, a)
@@ -831,7 +646,7 @@ def _shift_right(c, n, rounded):
         cost += 2
     else:
         cost += 1
-    h0, l0 = _mp(_sx(m[0]), bit)
+    h0, l0 = _mp(m[0], bit)
     m[0], m[1], _ = _das(0, m1, _sx(h0), _sx(l0))
     m[2] = 0
     c.mode = MODE_DP

@@ -9,8 +9,8 @@ argument's own MPAC+2 when no unnormalisation was needed).
 
 The arithmetic is done on AGC words with the CPU's rules (REF §1, §3): ones'-complement
 16-bit adds with end-around carry, MP with its ±0 rules, DV, DAS with its carry and
-overflow indicator, and the edited registers SR (shift right) and CYL (cycle left).  The
-helpers below are private; ``scalar`` has its own equivalents.
+overflow indicator, and the edited registers SR (shift right) and CYL (cycle left): the
+primitives of ``regs``, shared with ``scalar`` and ``vector``.
 
 Algorithms (learned from the flight code, written afresh):
 
@@ -44,10 +44,12 @@ fourth alarm 9 more.
 
 from __future__ import annotations
 
-from agc.word import add16 as _add, dp_from_float, overflow_correct as _oc, sign_extend as _sx
+from agc.word import dp_from_float
 
 from .context import OpContext
 from .fastword import sine as _ksine  # SINE as one numba kernel; ``_sine`` is its reference
+from .regs import _add, _das, _ddoubl, _mp, _oc, _sr_edit as _sr, _sx
+from .regs import _dmpsub as _dmpsub_words, _dsqsub as _dsqsub_words
 
 __all__ = ["sqrt", "sin", "cos", "asin", "acos", "OPS", "ALARM_ASIN_ACOS", "ABORT_SQRT",
            "SIN_COEFFS", "ACOS_COEFFS", "SQRT_SEEDS"]
@@ -101,40 +103,12 @@ def _is_zero(w):
     return w == 0 or w == _NEG0
 
 
-def _mp(a, b):
-    """MP: A (15-bit, already corrected) times K -> (hi, lo) words."""
-    if b == 0 or b == _NEG0:
-        return 0, 0
-    if a == 0 or a == _NEG0:
-        if (a == 0) == bool(b & _SIGN):
-            return _NEG0, _NEG0
-        return 0, 0
-    ia = a - _M15 if a & _SIGN else a
-    ib = b - _M15 if b & _SIGN else b
-    p = ia * ib
-    m = -p if p < 0 else p
-    hi, lo = m >> 14, m & 0o37777
-    if p < 0:
-        return _neg(hi), _neg(lo)
-    return hi, lo
+def _dv(a16, l, k):  # noqa: E741
+    """DV: (A, L) / K for a dividend smaller than the divisor -> (quotient, remainder).
 
-
-def _das(k_hi, k_lo, a16, l):
-    """DAS: (K, K+1) += (A, L); returns (K, K+1, A) with A = +1/-1/+0 for the net overflow."""
-    lsw = _add(_sx(l), _sx(k_lo))
-    msw = _add(a16, _sx(k_hi))
-    t = lsw & 0o140000
-    if t == 0o040000:
-        msw = _add(msw, 1)
-    elif t == 0o100000:
-        msw = _add(msw, _NEG_ONE16)
-    t = msw & 0o140000
-    a = 1 if t == 0o040000 else (_NEG_ONE16 if t == 0o100000 else 0)
-    return _oc(msw), _oc(lsw), a
-
-
-def _dv(a16, l, k):
-    """DV: (A, L) / K for a dividend smaller than the divisor -> (quotient, remainder)."""
+    Not ``regs._dv``: L, the quotient and the remainder are 15-bit words here, not register
+    values, and a high dividend word as large as the divisor is refused (``regs._dv`` gives
+    +-POSMAX there), as is a zero divisor; SQRT's Newton steps never divide so."""
     a = _oc(a16)
     ia = a - _M15 if a & _SIGN else a
     il = l - _M15 if l & _SIGN else l
@@ -157,43 +131,15 @@ def _dv(a16, l, k):
     return qw, rw
 
 
-def _sr(w):
-    """The SR register's edit: shift right one, sign kept."""
-    return (w >> 1) | (w & _SIGN)
-
-
 # --- the interpreter's multi-precision subroutines (on the mpac list) --------------------
 def _dmpsub(m, b):
     """MPAC(TP) := MPAC(DP) * b(DP): four partial products accumulated with DAS (49 MCT)."""
-    a_hi, a_lo = m[0], m[1]
-    b_hi, b_lo = b
-    m2 = _mp(a_lo, b_lo)[0]
-    p_hi, p_lo = _mp(b_lo, a_hi)
-    m1, m2, _ = _das(0, m2, _sx(p_hi), p_lo)
-    p_hi, p_lo = _mp(a_lo, b_hi)
-    m1, m2, carry = _das(m1, m2, _sx(p_hi), p_lo)
-    p_hi, p_lo = _mp(a_hi, b_hi)
-    m[0], m[1], _ = _das(_oc(carry), m1, _sx(p_hi), p_lo)
-    m[2] = m2
+    m[0], m[1], m[2] = _dmpsub_words(m[0], m[1], b[0], b[1])
 
 
 def _dsqsub(m):
     """MPAC(TP) := MPAC(DP)^2, the cross term doubled with DDOUBL (33 MCT)."""
-    a_hi, a_lo = m[0], m[1]
-    m2 = _mp(a_lo, a_lo)[0]
-    p_hi, p_lo = _mp(a_lo, a_hi)
-    # DDOUBL: the low word's overflow carries into the (16-bit) high word
-    lo2 = _add(_sx(p_lo), _sx(p_lo))
-    hi2 = _add(_sx(p_hi), _sx(p_hi))
-    t = lo2 & 0o140000
-    if t == 0o040000:
-        hi2 = _add(hi2, 1)
-    elif t == 0o100000:
-        hi2 = _add(hi2, _NEG_ONE16)
-    m1, m2, carry = _das(0, m2, hi2, _oc(lo2))
-    p_hi, p_lo = _mp(a_hi, a_hi)
-    m[0], m[1], _ = _das(_oc(carry), m1, _sx(p_hi), p_lo)
-    m[2] = m2
+    m[0], m[1], m[2] = _dsqsub_words(m[0], m[1])
 
 
 def _poly(m, coeffs):
@@ -202,14 +148,14 @@ def _poly(m, coeffs):
     m[0], m[1] = coeffs[-1]
     for a in reversed(coeffs[:-1]):
         _dmpsub(m, x)
-        m[0], m[1], _ = _das(m[0], m[1], _sx(a[0]), a[1])
+        m[0], m[1], _ = _das(m[0], m[1], _sx(a[0]), _sx(a[1]))
     n = len(coeffs) - 1
     return _POLY_ENTRY + n * _POLY_STEP + (n - 1) * _POLY_LOOP + _POLY_RETURN
 
 
 def _tp_shl1(m):
     """TP shift left one place (no overflow expected); returns the new high word as A."""
-    m[1], m[2], carry = _das(m[1], m[2], _sx(m[1]), m[2])
+    m[1], m[2], carry = _das(m[1], m[2], _sx(m[1]), _sx(m[2]))
     a = _add(_add(carry, _sx(m[0])), _sx(m[0]))
     m[0] = _oc(a)
     return a
@@ -251,7 +197,7 @@ def _sqrt_newton(m, slope, bias):
     h_hi, h_lo = _mp(_oc(x1), _HALF)                               # X1/2 (DP)
     q1, r1 = _dv(_sx(y_hi), y_lo, buf)                             # y/X1 to DP precision
     q2, _ = _dv(_sx(r1), 0, buf)
-    hi, lo, ovf = _das(h_hi, h_lo, _sx(q1), q2)                    # X2 = X1/2 + y/X1
+    hi, lo, ovf = _das(h_hi, h_lo, _sx(q1), _sx(q2))               # X2 = X1/2 + y/X1
     if ovf == 0:
         m[0], m[1] = hi, lo
         return 57
@@ -350,7 +296,7 @@ def _shr_trunc(m, k):
     h0, l0 = _mp(s, m[0])
     h1, l1 = _mp(s, m[1])
     m[0] = h0
-    m[1], m[2], _ = _das(l0, m[2], _sx(h1), l1)
+    m[1], m[2], _ = _das(l0, m[2], _sx(h1), _sx(l1))
 
 
 # --- the ops ------------------------------------------------------------------------------
@@ -383,21 +329,14 @@ def sqrt(c: OpContext) -> None:
             h0, l0 = _mp(s, m[0])
             h1, l1 = _mp(s, m[1])
             m[0] = h0
-            m[1], m[2], _ = _das(l0, m2, _sx(h1), l1)
+            m[1], m[2], _ = _das(l0, m2, _sx(h1), _sx(l1))
     c.cost += cost
 
 
 def _sine(m):
     """SIN of MPAC(DP) in revolutions, scaled 1/2 -> TP MPAC; returns the MCT from SINE.
     (Register level: the reference of ``fastword.sine``, which the ops call.)"""
-    hi, lo = m[0], m[1]
-    l2 = _add(_sx(lo), _sx(lo))
-    a = _add(_sx(hi), _sx(hi))
-    t = l2 & 0o140000
-    if t == 0o040000:
-        a = _add(a, 1)
-    elif t == 0o100000:
-        a = _add(a, _NEG_ONE16)
+    a, l2 = _ddoubl(_sx(m[0]), _sx(m[1]))
     l2 = _oc(l2)
     t = a & 0o140000
     if t == 0o040000 or t == 0o100000:   # |2x| >= 1: drop a half turn and complement
@@ -510,7 +449,7 @@ def _arccos(c, m, is_asin):
             h1 = _oc(_add(1 if t == 0o040000 else _NEG_ONE16, _sx(h1)))
             cost += 1
         h0, l0 = _mp(m[0], s)
-        m[0], m[1], _ = _das(0, h1, _sx(h0), l0)
+        m[0], m[1], _ = _das(0, h1, _sx(h0), _sx(l0))
         m[2] = 0
     root = (m[0], m[1])
     m[0], m[1] = x

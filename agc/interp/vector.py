@@ -47,10 +47,14 @@ from __future__ import annotations
 
 from .context import MODE_DP, MODE_VECTOR, OpContext
 # the fast exact forms (numba kernels) of the hot subroutines; the register-level code below
-# stays as their reference (``_dmpsub``, ``_dotsub_ref``, ``_vxv_ref`` ...), checked against
+# stays as their reference (``regs._dmpsub``, ``_dotsub_ref``, ``_vxv_ref`` ...), checked against
 # them in tests/interp/test_fast_words.py
 from .fastword import dmpsub as _fdmpsub, dotsub as _kdotsub, sqrtsub as _ksqrtsub
 from .fastword import unitdv as _kunitdv, vsqsub as _kvsqsub, vxv as _kvxv
+from .regs import _add, _ccs as _cls, _das, _ddoubl, _dim, _dmpsub, _dsqsub, _incr, _int, _mp
+from .regs import _oc, _ovf, _pm1, _sr_edit, _sx
+# DV refusing a dividend not smaller than the divisor, as the kernels do (``regs._dv_strict``)
+from .regs import _dv_strict as _dv
 
 __all__ = [
     "vad", "vsu", "bvsu", "dot", "vxv", "vproj", "vxsc", "vsc", "mxv", "vxm", "unit",
@@ -79,45 +83,9 @@ GSHIFT_PREFIX = 52   # general shift through GSHIFT to GENSHFT2 (fixed-range add
 
 
 # ============================================================================================
-# CPU word primitives (REF §1, §3).  15-bit words in memory; A and L values 16-bit.
+# CPU word primitives (REF §1, §3; 15-bit words in memory, A and L values 16-bit): those of
+# ``regs``, plus the few only the vector routines use
 # ============================================================================================
-def _sx(w):
-    return (w & M15) | ((w << 1) & 0o100000)
-
-
-def _oc(v):
-    return (v & 0o37777) | ((v >> 1) & 0o40000)
-
-
-def _add(a, b):
-    s = a + b
-    if s > M16:
-        s = (s + 1) & M16
-    return s
-
-
-def _ovf(v):
-    t = v & 0o140000
-    if t == 0o40000:
-        return 1
-    if t == 0o100000:
-        return -1
-    return 0
-
-
-def _int(w):
-    return -(~w & M15) if w & 0o40000 else w
-
-
-def _cls(w):
-    """CCS class of a 15-bit word: 0 > +0, 1 = +0, 2 < -0, 3 = -0."""
-    if w == 0:
-        return 1
-    if w == M15:
-        return 3
-    return 2 if w & 0o40000 else 0
-
-
 def _cls16(v):
     """CCS class of a 16-bit A value (overflow counts by its true sign)."""
     o = _ovf(v)
@@ -142,113 +110,6 @@ def _bzmf(v):
     return v == 0 or (v & 0o100000) != 0
 
 
-def _pm1(o):
-    """A after TS of an overflowing value (or DAS's net overflow): +1, -1 (177776) or +0."""
-    return 1 if o == 1 else (0o177776 if o == -1 else 0)
-
-
-def _mp(a, b):
-    """MP: A (15-bit) x K (15-bit) -> (hi, lo) words; a zero K gives +0s, a zero A gives zeros
-    signed by the product's sign (REF §3)."""
-    if b == 0 or b == M15:
-        return 0, 0
-    if a == 0 or a == M15:
-        if (a == 0) == ((b & 0o40000) != 0):
-            return M15, M15
-        return 0, 0
-    p = _int(a) * _int(b)
-    m = -p if p < 0 else p
-    hi = m >> 14
-    lo = m & 0o37777
-    if p < 0:
-        return ~hi & M15, ~lo & M15
-    return hi, lo
-
-
-def _das(k0, k1, a, l):  # noqa: E741
-    """DAS: (K, K+1) += (A, L); returns (K, K+1, A) with A the net overflow +-1 / +0."""
-    lsw = _add(l, _sx(k1))
-    msw = _add(a, _sx(k0))
-    o = _ovf(lsw)
-    if o == 1:
-        msw = _add(msw, 1)
-    elif o == -1:
-        msw = _add(msw, 0o177776)
-    return _oc(msw), _oc(lsw), _pm1(_ovf(msw))
-
-
-def _ddoubl(a, l):  # noqa: E741
-    """DDOUBL: (A, L) doubled with carry; A keeps its overflow, L is corrected."""
-    lsw = _add(l, l)
-    msw = _add(a, a)
-    o = _ovf(lsw)
-    if o == 1:
-        msw = _add(msw, 1)
-    elif o == -1:
-        msw = _add(msw, 0o177776)
-    return msw, _sx(_oc(lsw))
-
-
-def _dv(a, l, d):  # noqa: E741
-    """DV: (A, L) / K (K a 15-bit word); returns the 16-bit (A, L) (REF §3 DV; the cases the
-    interpreter's divisions can meet: dividend smaller than the divisor, or zero)."""
-    a15 = _oc(a)
-    l15 = l & M15
-    if a15 == 0 or a15 == M15:
-        hi = M15 if l15 & 0o40000 else 0
-        lo = l15
-    else:
-        hi, lo = a15, l15
-        if (l15 & 0o40000) != (a15 & 0o40000):
-            if l15 == 0 or l15 == M15:
-                lo = M15 if a15 & 0o40000 else 0
-            else:
-                mh = _int(a15 if not a15 & 0o40000 else ~a15 & M15) - 1
-                ml = 0o40000 - (l15 if not l15 & 0o40000 else ~l15 & M15)
-                hi, lo = ((~mh & M15, ~ml & M15) if a15 & 0o40000 else (mh, ml))
-    abs_a = (~hi & M15) if hi & 0o40000 else hi
-    abs_l = (~lo & M15) if lo & 0o40000 else lo
-    abs_k = (~d & M15) if d & 0o40000 else d
-    if abs_a > abs_k or (abs_a == abs_k and abs_l != 0):
-        # the hardware's "total nonsense" divide: the vector routines never ask for it (their
-        # dividends are always below the divisor)
-        raise AssertionError("DV with a dividend not smaller than the divisor")
-    if abs_a == 0 and abs_l == 0:
-        if (l15 & 0o40000) == (d & 0o40000):
-            w = POSMAX if abs_k == 0 else 0
-        else:
-            w = NEGMAX if abs_k == 0 else M15
-        return _sx(w), l
-    if abs_a == abs_k:
-        return _sx(POSMAX if hi == d else NEGMAX), _sx(hi)
-    mag = abs_a * 0o40000 + abs_l
-    neg_n = (hi & 0o40000) != 0
-    neg_d = (d & 0o40000) != 0
-    qm = mag // abs_k
-    rm = mag - qm * abs_k
-    q = qm if neg_n == neg_d else ~qm & M15
-    if rm == 0:
-        r = M15 if neg_n else 0
-    else:
-        r = ~rm & M15 if neg_n else rm
-    return _sx(q), _sx(r)
-
-
-def _incr(w):
-    return _oc(_add(1, _sx(w)))
-
-
-def _dim(w):
-    if w == 0 or w == M15:
-        return w
-    return _oc(_add(_sx(w), 0o177776 if not w & 0o40000 else 1))
-
-
-def _sr_edit(w):
-    """A word written to SR (020): shifted right one, sign kept."""
-    return (w >> 1) | (w & 0o40000)
-
-
 def _cyl_edit(w):
     """A word written to CYL (022): cycled left one."""
     return ((w << 1) | (w >> 14)) & M15
@@ -257,30 +118,6 @@ def _cyl_edit(w):
 # ============================================================================================
 # Interpreter subroutines (each returns its results and its MCTs, including its return)
 # ============================================================================================
-def _dmpsub(m0, m1, x0, x1):
-    """DMPSUB: DP (m0,m1) x DP (x0,x1) -> TP words: the minor x minor product keeps only its high
-    word, the cross products are accumulated with DAS, then major x major.  49 MCT."""
-    h, _ = _mp(m1, x1)
-    a, l = _mp(x1, m0)  # noqa: E741
-    p1, p2, _ = _das(0, h, _sx(a), _sx(l))
-    a, l = _mp(m1, x0)  # noqa: E741
-    p1, p2, ov = _das(p1, p2, _sx(a), _sx(l))
-    a, l = _mp(m0, x0)  # noqa: E741
-    p0, p1, _ = _das(_oc(ov), p1, _sx(a), _sx(l))
-    return p0, p1, p2
-
-
-def _dsqsub(m0, m1):
-    """DSQSUB: (m0,m1)^2 -> TP words (minor^2 high word, doubled cross term, major^2).  33 MCT."""
-    h, _ = _mp(m1, m1)
-    a, l = _mp(m1, m0)  # noqa: E741
-    a, l = _ddoubl(_sx(a), _sx(l))  # noqa: E741
-    p1, p2, ov = _das(0, h, a, l)
-    a, l = _mp(m0, m0)  # noqa: E741
-    p0, p1, _ = _das(_oc(ov), p1, _sx(a), _sx(l))
-    return p0, p1, p2
-
-
 def _overflow(c, hi, lo, a):
     """OVERFLOW: the DP (hi, lo) whose high-word add overflowed (A = +-1) gets +-1.0 added back
     across its two words; OVFIND := +-1 if the high word overflows again.  Returns
