@@ -222,11 +222,11 @@ class Executive(Service):
         bbcon = ((cadr & 0o76000) + self.e(cs(k, C.CS_BANKSET))) & M15 if cadr >= 0o4000 else \
             self.e(cs(k, C.CS_BANKSET))
         newjob = self.e(C.NEWJOB)
-        if k == 0:
+        if k == 0:  # SPECTEST: the sleeper is in the run position already
             if newjob == C.NEG0:
                 self.set_e(C.NEWJOB, 0)
-                self.set_e(C.LOC, genadr)
-                self.set_e(C.BANKSET, bbcon)
+            self.set_e(C.LOC, genadr)
+            self.set_e(C.BANKSET, bbcon)
             self.charge(83)
             self.goto(ret)
             return
@@ -238,6 +238,23 @@ class Executive(Service):
             cost += 6
         self.charge(cost)
         self.goto(ret)
+
+    def wake(self, cadr: int, offset: int = 0) -> bool:
+        """JOBWAKE from native code (PINBALL's ENDIDLE/NVSUBUSY): wake the job asleep on
+        ``cadr``, resuming ``offset`` words after it; False if no job sleeps there."""
+        a, q = int(self.mem[Lay.A]), int(self.mem[Lay.Q])
+        z, skip = int(self.mem[Lay.Z]), int(self.m.st[Lay.S_TRAP_SKIP])
+        self.set_a(cadr)
+        self.mem[Lay.Q] = z
+        self.JOBWAKE()
+        k = self.e(C.LOCCTR)
+        self.mem[Lay.A], self.mem[Lay.Q], self.mem[Lay.Z] = a, q, z
+        self.m.st[Lay.S_TRAP_SKIP] = skip
+        if k & 0o40000:
+            return False
+        k //= C.CORE_SET_WORDS
+        self.set_e(cs(k, C.CS_LOC), self.e(cs(k, C.CS_LOC)) + offset)
+        return True
 
     def PRIOCHNG(self) -> None:
         """``CAF prio; TC PRIOCHNG``: change this job's priority; a higher waiting job runs

@@ -7,15 +7,17 @@ DSPTAB and T4RUPT (agc.sched.display), so the DSKY sees relay words on channel 1
 rate; OPR ERR, VERB/NOUN flash and KEY REL are channel-11 bits.  VERBREG, NOUNREG, DSPCOUNT,
 XREG/YREG/ZREG and NOUNCADR are kept at their Luminary099 addresses.
 
-Implemented: VERB/NOUN entry; data loads (a leading + or - means decimal, exactly 5 digits;
+Implemented: program displays (NVSUB, NVSUBUSY, ENDIDLE with V32/V33/V34 and PRO), VERB/NOUN
+entry; data loads (a leading + or - means decimal, exactly 5 digits;
 no sign octal, 1-5 digits, 8 and 9 refused); CLR; ENTR (execute at pass 0, accept data at
 higher passes); RSET (OPR ERR, PROG lamp and FAILREG cleared, display re-sent); KEY REL (lamp
-off).  Verbs 01-05 (octal display), 06 (decimal), 11-15, 16 (monitors, every second), 21-25
-(loads), 35 (lamp test, 5 s), 36 (fresh start), 37 (change program: 00).  Nouns 01/02/03
-(machine address to be specified, as fraction / whole / degrees), 09 (alarm codes), 20 (ICDU
-angles), 21 (PIPAs), 36 (LGC clock), 65 (sampled LGC time).  Everything else answers OPR ERR.
-Not yet: verbs 07, 17, 27, 32-34, the extended verbs, program displays (NVSUB, ENDIDLE,
-flashing requests), the other nouns (docs/dsky.md).
+off).  Verbs 01-05 (octal display), 06 (decimal), 07 (DP decimal), 11-17 (monitors, every second),
+21-25 (loads), 27 (fixed memory), 32/33/34 (recycle / proceed / terminate), 35 (lamp test, 5 s),
+36 (fresh start), 37 (change program: 00).  Nouns 01/02/03 (machine address to be specified, as
+fraction / whole / degrees), 06 (option codes), 08 (alarm data), 09 (alarm codes), 10 (channel
+to be specified), 20 (ICDU angles), 21 (PIPAs), 36 (LGC clock), 65 (sampled LGC time).
+Everything else answers OPR ERR.  Not yet: the extended verbs, a noun table driven by the typed
+symbol table (docs/dsky.md).
 """
 
 from __future__ import annotations
@@ -43,17 +45,25 @@ KEYS = {0o01: "1", 0o02: "2", 0o03: "3", 0o04: "4", 0o05: "5", 0o06: "6", 0o07: 
 # nouns: number -> (components, scale per component, fixed address or None = to be specified)
 #   scales: "octal", "fraction" (.XXXXX), "whole", "degrees" (XXX.XX of a 15-bit CDU word),
 #   "hours"/"minutes"/"seconds" of a DP centisecond clock
+OPTION1, ALMCADR, LOADSTAT = 0o1144, 0o1363, 0o1014
 NOUNS = {
     1: (3, "fraction", None), 2: (3, "whole", None), 3: (3, "degrees", None),
-    9: (3, "octal", C.FAILREG), 20: (3, "degrees", Lay.CDUX), 21: (3, "whole", Lay.PIPAX),
+    6: (3, "octal", OPTION1), 8: (3, "octal", ALMCADR), 9: (3, "octal", C.FAILREG),
+    10: (3, "octal", "channel"),
+    20: (3, "degrees", Lay.CDUX), 21: (3, "whole", Lay.PIPAX),
     36: (3, "clock", Lay.TIME2), 65: (3, "clock", Lay.TIME2),
 }
-DISPLAY_VERBS = {1: (0,), 2: (1,), 3: (2,), 4: (0, 1), 5: (0, 1, 2), 6: None}
+DISPLAY_VERBS = {1: (0,), 2: (1,), 3: (2,), 4: (0, 1), 5: (0, 1, 2), 6: None, 7: "dp",
+                 27: "fixed"}
 LOAD_VERBS = {21: (0,), 22: (1,), 23: (2,), 24: (0, 1), 25: (0, 1, 2)}
 
 
+def _signed(w: int) -> int:
+    return w - M15 if w & 0o40000 else w
+
+
 class Pinball(Service):
-    SERVICES = ("KEYRUPT1", "CHARIN")
+    SERVICES = ("KEYRUPT1", "CHARIN", "NVSUB", "NVSUBUSY", "ENDIDLE")
 
     def __init__(self, machine, symbols, executive=None, restarts=None, display=None):
         super().__init__(machine, symbols)
@@ -72,10 +82,17 @@ class Pinball(Service):
         self.entry = ""                              # digits keyed into it
         self.sign = ""                               # "+" / "-" (decimal) or "" (octal)
         self.address = None                          # the specified machine address
+        self.channel = None                          # noun 10's channel
+        self.vn = (0, 0)
         self.values: dict[int, int] = {}             # loaded words by component
         self.monitor = None                          # (verb, noun) refreshed every second
         self.next_monitor = 0
         self.lamp_test_until = None
+        self.blocked = False       # the crew is using the DSKY (any key but RSET; KEY REL frees)
+        self.busy_waiter = None    # FCADR of a job asleep in NVSUBUSY
+        self.idle_waiter = None    # FCADR of a job asleep in ENDIDLE
+        self.internal = False      # the display in progress came from NVSUB
+        self.pro_down = False
 
     # --- interrupt and job ---------------------------------------------------------------------
     def KEYRUPT1(self) -> None:
@@ -104,8 +121,12 @@ class Pinball(Service):
         if name == "RSET":
             return self._rset()
         if name == "KEY REL":
-            self._lamp(KEY_REL, False)
-            return None
+            return self._release()
+        if name == "PRO":       # the PRO key is V33, proceed (REF §9)
+            return self._respond(+1)
+        self.blocked = True        # any key but RSET, KEY REL and PRO holds the DSKY
+        if name in ("VERB", "NOUN"):
+            self.internal = False  # the crew starts an operation of its own
         if name == "VERB":
             self.mode, self.verb, self.monitor = "verb", [" ", " "], None
             self.loading = []
@@ -164,6 +185,8 @@ class Pinball(Service):
         except ValueError:
             return self._oprerr()
         self.mode = None
+        if v in (32, 33, 34):   # resequence / proceed / terminate a program's request
+            return self._respond({32: 0, 33: +1, 34: -1}[v])
         if v == 35:
             return self._lamp_test()
         if v == 36:
@@ -179,10 +202,15 @@ class Pinball(Service):
         except ValueError:
             return self._oprerr()
         noun = NOUNS.get(n)
-        base = v - 10 if 11 <= v <= 16 else v
+        base = v - 10 if 11 <= v <= 17 else v
         if noun is None or not (base in DISPLAY_VERBS or v in LOAD_VERBS):
             return self._oprerr()
+        if base == 27 and noun[2] is not None:  # fixed memory: a machine address noun only
+            return self._oprerr()
         self.vn = (v, n)
+        self.channel = None
+        if noun[2] == "channel":  # channel to be specified: its number in R3 first
+            noun = (noun[0], noun[1], None)
         if noun[2] is None:  # machine address to be specified: octal in R3 first
             self.mode, self.reg, self.entry, self.sign = "addr", 2, "", ""
             self.regs[2] = [" "] * 6
@@ -191,13 +219,16 @@ class Pinball(Service):
         self.address = noun[2]
         return self._run_verb()
 
+    def _channel_noun(self) -> bool:
+        return NOUNS[self.vn[1]][2] == "channel"
+
     def _run_verb(self) -> None:
         v, n = self.vn
         if v in LOAD_VERBS:
             self.loading = list(LOAD_VERBS[v])
             self.values = {}
             return self._next_load()
-        base = v - 10 if 11 <= v <= 16 else v
+        base = v - 10 if 11 <= v <= 17 else v
         self._display(base, n)
         if v != base:
             self.monitor = (base, n)
@@ -211,12 +242,29 @@ class Pinball(Service):
             for k in range(ncomp):
                 self.regs[k] = self._decimal(n, k)
             return
+        if comps == "dp":  # V07: the DP at the address as a 10-digit decimal fraction, R1 R2
+            hi, lo = self._word(0), self._word(1)
+            val = (_signed(hi) * 16384 + _signed(lo)) / 2 ** 28
+            digits = f"{min(round(abs(val) * 1e10), 9999999999):010d}"
+            sign = "-" if val < 0 else "+"
+            self.regs[0] = [sign] + list(digits[:5])
+            self.regs[1] = [sign] + list(digits[5:])
+            return
+        if comps == "fixed":  # V27: fixed memory at an FCADR keyed in R3
+            bank, off = (self.address >> 10) & 0o77, self.address & 0o1777
+            i = bank * 0o2000 + off
+            w = int(self.m.rom[i]) if 0 <= i < Lay.FIXED_WORDS else 0
+            self.regs[0] = [" "] + list(f"{w:05o}")
+            self.regs[2] = [" "] + list(f"{self.address:05o}")
+            return
         for r, k in enumerate(comps):
             self.regs[r] = [" "] + list(f"{self._word(k):05o}")
         if NOUNS[n][2] is None and base != 5:  # MCTBS: R3 keeps showing the address
             self.regs[2] = [" "] + list(f"{self.address:05o}")
 
     def _word(self, k: int) -> int:
+        if self.channel is not None:  # noun 10: the channel keyed in R3
+            return int(self.m.chan[(self.channel + k) & 0o777]) & M15
         return int(self.m.mem[(self.address + k) & 0o3777]) & M15
 
     def _decimal(self, n: int, k: int) -> list[str]:
@@ -248,6 +296,8 @@ class Pinball(Service):
         if not self.loading:
             self._flash(False)
             self.mode = None
+            if self.internal:  # a program's load request: the data are in (LOADSTAT -0)
+                self._respond(0)
             return None
         self.reg = self.loading[0]
         self.mode, self.entry, self.sign = "data", "", ""
@@ -264,9 +314,13 @@ class Pinball(Service):
             if self.sign:          # an address must be octal: alarm and recycle
                 self.entry, self.sign = "", ""
                 return self._oprerr()
-            self.address = int(self.entry, 8) & 0o3777
-            self.set_e(NOUNCADR, self.address)
+            v, n = self.vn
+            value = int(self.entry, 8)
+            self.address = value if v == 27 else value & 0o3777
+            self.set_e(NOUNCADR, self.address & M15)
             self.regs[2] = [" "] + list(f"{self.address:05o}")
+            if self._channel_noun():
+                self.channel = value & 0o777
             self.mode = None
             self._flash(False)
             return self._run_verb()
@@ -310,6 +364,80 @@ class Pinball(Service):
         self.executive.enter_job(0o3000, self.address_of("GOTOP00H"), 0, vac=False)
         return None
 
+    # --- program displays (NVSUB, NVSUBUSY, ENDIDLE) --------------------------------------------
+    def NVSUB(self) -> None:
+        """``CAF VVNN; TC NVSUB``: show (and run) verb VV noun NN for a program; returns to L+2,
+        or to L+1 without doing anything while the crew is using the DSKY."""
+        q = self.q()
+        a = self.a15()
+        self.charge(60)
+        if self.blocked:
+            self.goto(q)
+            return
+        if a & 0o40000:  # blank codes: -4 full, -3 keep PROG, -2 keep PROG and VERB, -1 R's
+            code = (~a & M15)
+            if code >= 3:
+                self.verb = [" ", " "]
+            if code >= 2:
+                self.noun = [" ", " "]
+            self.regs = [[" "] * 6 for _ in range(3)]
+            self._show()
+            self.goto(q + 1)
+            return
+        v, n = (a >> 7) & 0o177, a & 0o177
+        if v:
+            self.verb = list(f"{v:02d}")
+        if n:
+            self.noun = list(f"{n:02d}")
+        if v and n:
+            self.internal = True
+            self._execute()
+            self.internal = self.mode == "data" or bool(self.loading) or self.internal
+        self._show()
+        self.goto(q + 1)
+
+    def NVSUBUSY(self) -> None:
+        """``CAF wakeadr; TC NVSUBUSY``: the job sleeps until the crew releases the DSKY (KEY
+        REL); the KEY REL lamp is lit meanwhile."""
+        self.busy_waiter = self.a15()
+        self._lamp(KEY_REL, True)
+        self.charge(20)
+        self.executive.JOBSLEEP()
+
+    def ENDIDLE(self) -> None:
+        """``TC ENDIDLE`` after a program's display: the job sleeps until the crew answers;
+        it wakes at L+1 on V34 (terminate), L+2 on V33 or PRO (proceed), L+3 when the data are
+        in or on V32 (recycle).  LOADSTAT holds the answer (+0 waiting)."""
+        q = self.q()
+        fb = (int(self.m.mem[Lay.FB]) >> 10) & 0o37
+        self.idle_waiter = q if q >= 0o4000 else ((fb << 10) | (q & 0o1777))
+        self.set_e(LOADSTAT, 0)
+        self.charge(25)
+        self.set_a(self.idle_waiter)
+        self.executive.JOBSLEEP()
+
+    def _respond(self, answer: int) -> None:
+        """The crew's answer to a waiting program: +1 proceed, -1 terminate, 0 data in or
+        recycle; no program waiting: V34 ends in P00, the others do nothing."""
+        self.set_e(LOADSTAT, {1: 1, -1: ~1 & M15, 0: M15}[answer])
+        self.blocked = False
+        self._flash(False)
+        if self.idle_waiter is None:
+            if answer == -1:
+                self.executive.enter_job(0o3000, self.address_of("GOTOP00H"), 0, vac=False)
+            return None
+        cadr, self.idle_waiter = self.idle_waiter, None
+        self.executive.wake(cadr, {-1: 0, 1: 1, 0: 2}[answer])
+        return None
+
+    def _release(self) -> None:
+        """KEY REL: the crew lets programs have the DSKY again."""
+        self.blocked = False
+        self._lamp(KEY_REL, False)
+        if self.busy_waiter is not None:
+            cadr, self.busy_waiter = self.busy_waiter, None
+            self.executive.wake(cadr, 0)
+
     def _rset(self) -> None:
         self._lamp(OPR_ERR, False)
         for i in range(3):
@@ -342,8 +470,14 @@ class Pinball(Service):
         self.set_e(C.DSPTAB + 11, 0o40000 | 0o1777)
 
     def tick(self) -> None:
-        """From T4RUPT: the end of a lamp test, monitor refreshes (once a second)."""
+        """From T4RUPT: the PRO key (channel 32 bit 14, 0 while pressed), the end of a lamp
+        test, monitor refreshes (once a second)."""
         now = self.m.mct
+        down = not int(self.m.chan[0o32]) & 0o20000
+        if down and not self.pro_down:
+            self.key("PRO")
+            self._show()
+        self.pro_down = down
         if self.lamp_test_until is not None and now >= self.lamp_test_until:
             self.lamp_test_until = None
             self.verb, self.noun, self.regs = self._saved

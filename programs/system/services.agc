@@ -60,6 +60,9 @@ FRESHSTART	TCF	NATIVE		# V36
 T4RUPT		TCF	NATIVE
 KEYRUPT1	TCF	NATIVE		# from the KEYRUPT1 lead-in: enters CHARIN
 CHARIN		TCF	NATIVE		# the job that works one key (priority 30)
+NVSUB		TCF	NATIVE		# CAF VVNN; TC NVSUB: a program's display (L+1 busy, L+2 done)
+NVSUBUSY	TCF	NATIVE		# CAF wakeadr; TC NVSUBUSY: sleep until KEY REL
+ENDIDLE		TCF	NATIVE		# TC ENDIDLE: sleep until V34 (L+1), V33/PRO (L+2), data (L+3)
 
 NATIVE		TCF	NATIVE		# no native services: stop here
 

@@ -108,3 +108,105 @@ def test_v05n09_after_a_forced_alarm_and_rset():
     lgc.os.restarts.alarm(0o1520)                          # a program alarm (V37 not permitted)
     d = keys(lgc, dsky, "V05N09E")
     assert (d.r1, d.r2, d.r3) == (" 01520", " 00000", " 00000") and "PROG" in d.lamps
+
+
+# --- program displays: NVSUB, ENDIDLE, NVSUBUSY (REF §9) ------------------------------------
+from sched.rope import build, log, restart_table  # noqa: E402  (tests/ is on sys.path)
+
+PROGRAM = """
+\t\tSETLOC\t5100
+PJOB\t\tCAF\tVNCODE
+\t\tTC\tNVSUB
+\t\tTC\tBUSY
+\t\tTC\tENDIDLE
+\t\tTC\tTERM
+\t\tTC\tPROCEED
+\t\tTC\tDATAIN
+BUSY\t\tCAF\tWAKEB
+\t\tTC\tNVSUBUSY
+\t\tCAF\tK4
+\t\tTC\tLOGIT
+\t\tTCF\tPJOB
+TERM\t\tCAF\tK1
+\t\tTCF\tDONE
+PROCEED\t\tCAF\tK2
+\t\tTCF\tDONE
+DATAIN\t\tCAF\tK3
+DONE\t\tTC\tLOGIT
+\t\tTC\tNEWPHASE
+\t\tOCT\t1000
+\t\tTC\tENDOFJOB
+WAKEB\t\tGENADR\tBUSY +2
+K1\t\tDEC\t1
+K2\t\tDEC\t2
+K3\t\tDEC\t3
+K4\t\tDEC\t4
+"""
+
+
+def program(vn: int):
+    """A job that shows verb/noun ``vn`` (0VVVVVVVNNNNNNN) through NVSUB and waits in ENDIDLE;
+    it logs 1 (terminate), 2 (proceed), 3 (data in), or 4 after waiting for KEY REL."""
+    lgc = build(restart_table("1, 20000, PJOB") + PROGRAM + f"VNCODE\t\tOCT\t{vn:o}\n",
+                groups={1: 1})
+    dsky = Dsky(lgc)
+    return lgc, dsky
+
+
+def test_nvsub_display_and_endidle_answers():
+    for answer, want in (("V33E", [2]), ("V34E", [1]), ("V32E", [3]), ("PRO", [2])):
+        lgc, dsky = program((6 << 7) | 36)             # V06N36: the clock, for the crew
+        lgc.run(seconds=1.5)
+        d = dsky.poll()
+        assert (d.verb, d.noun) == ("06", "36") and d.r1 == "+00000"
+        assert log(lgc) == []                          # asleep in ENDIDLE
+        if answer == "PRO":
+            dsky.press("PRO")
+            lgc.run(seconds=0.5)
+            dsky.release_pro()
+        else:
+            dsky.key_sequence(answer)
+        lgc.run(seconds=0.5)
+        assert log(lgc) == want, answer
+
+
+def test_nvsub_load_request_wakes_the_program_when_the_data_are_in():
+    lgc, dsky = program((21 << 7) | 6)                 # V21N06: load option code 1
+    lgc.run(seconds=1.5)
+    d = dsky.poll()
+    assert (d.verb, d.noun) == ("21", "06") and on(d, "VERB/NOUN FLASH")
+    dsky.key_sequence("12345E")
+    lgc.run(seconds=0.5)
+    assert log(lgc) == [3]
+    assert lgc.machine.mem[0o1144] == 0o12345          # OPTION1
+    assert not on(dsky.poll(), "VERB/NOUN FLASH")
+
+
+def test_nvsub_while_the_crew_keys_waits_for_key_rel():
+    lgc, dsky = program((6 << 7) | 36)
+    dsky.press("VERB")                                 # the crew has the DSKY before the job
+    lgc.run(seconds=1.5)
+    d = dsky.poll()
+    assert log(lgc) == [] and on(d, "KEY REL") and d.noun == "  "   # NVSUBUSY: asleep
+    dsky.key_sequence("K")                             # KEY REL: the job tries again
+    lgc.run(seconds=1.5)
+    d = dsky.poll()
+    assert log(lgc) == [4] and (d.verb, d.noun) == ("06", "36") and not on(d, "KEY REL")
+
+
+def test_v27_v07_and_nouns_06_08_10():
+    lgc, dsky = booted()
+    d = keys(lgc, dsky, "V27N02E4100E")               # fixed memory at FCADR 04100
+    assert d.r1 == " %05o" % int(lgc.machine.rom[2 * 0o2000 + 0o100]) and d.r3 == " 04100"
+    lgc.machine.mem[0o1100], lgc.machine.mem[0o1101] = 0o20000, 0o1   # 1/2 + 2^-28
+    d = keys(lgc, dsky, "V07N01E1100E")
+    assert (d.r1, d.r2) == ("+50000", "+00037")       # .50000000373 to 10 digits
+    lgc.machine.mem[0o1144:0o1147] = [0o1, 0o2, 0o3]
+    d = keys(lgc, dsky, "V05N06E")
+    assert (d.r1, d.r2, d.r3) == (" 00001", " 00002", " 00003")
+    d = keys(lgc, dsky, "V01N10E11E")                  # channel 11 (the lamps)
+    shown = int(d.r1, 8)
+    assert shown & 0o2                                 # COMP ACTY: the CHARIN job was running
+    assert shown & ~0o2 == int(lgc.read_channel(0o11)) & ~0o2
+    d = keys(lgc, dsky, "V05N08E")
+    assert (d.verb, d.noun) == ("05", "08") and not on(d, "OPR ERR")
