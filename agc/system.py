@@ -64,8 +64,10 @@ class LGC:
         return cls.from_assembly(asm, **kw)
 
     @classmethod
-    def from_assembly(cls, asm, **kw) -> "LGC":
-        """An LGC with an assembled rope, its symbols, and the native services it has entries for."""
+    def from_assembly(cls, asm, *, nouns_file=None, **kw) -> "LGC":
+        """An LGC with an assembled rope, its symbols, and the native services it has entries
+        for.  ``nouns_file``: the rope's noun table (default: ``nouns.toml`` beside its main
+        source, if there is one; agc.sched.nouns)."""
         from .sched import OperatingLayer
 
         lgc = cls(**kw)
@@ -79,7 +81,15 @@ class LGC:
             if sym.kind == "E":
                 lgc.erasable[name] = int(sym.value)
         if "INTPRET" in lgc.symbols and "GOPROG" in lgc.symbols:
-            lgc.os = OperatingLayer(lgc.machine, lgc.symbols)
+            nouns = None
+            if nouns_file is None and getattr(asm, "files", None):
+                cand = Path(asm.files[0]).parent / "nouns.toml"
+                nouns_file = cand if cand.exists() else None
+            if nouns_file is not None:
+                from .sched.nouns import load_table
+
+                nouns = load_table(nouns_file, asm.symbols)
+            lgc.os = OperatingLayer(lgc.machine, lgc.symbols, nouns=nouns)
         return lgc
 
     @classmethod

@@ -33,7 +33,7 @@ def _full(addr12: int) -> int:
 class OperatingLayer:
     """The native services of one machine, keyed by the rope's symbols (12-bit addresses)."""
 
-    def __init__(self, machine, symbols: dict[str, int]):
+    def __init__(self, machine, symbols: dict[str, int], *, nouns=None):
         self.m = machine
         self.symbols = dict(symbols)
         self.display = Display(machine, self.symbols)
@@ -43,7 +43,7 @@ class OperatingLayer:
         self.restarts.executive = self.executive
         self.restarts.waitlist = self.waitlist
         self.pinball = Pinball(machine, self.symbols, executive=self.executive,
-                               restarts=self.restarts, display=self.display)
+                               restarts=self.restarts, display=self.display, nouns=nouns)
         self.display.pinball = self.pinball
         traps = {"INTPRET": self.symbols["INTPRET"], "INTPRET3": self.symbols["INTPRET"] + 3,
                  "DANZIG": self.symbols["DANZIG"], "NOIBNKSW": self.symbols["NOIBNKSW"]}

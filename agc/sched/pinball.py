@@ -65,11 +65,13 @@ def _signed(w: int) -> int:
 class Pinball(Service):
     SERVICES = ("KEYRUPT1", "CHARIN", "NVSUB", "NVSUBUSY", "ENDIDLE")
 
-    def __init__(self, machine, symbols, executive=None, restarts=None, display=None):
+    def __init__(self, machine, symbols, executive=None, restarts=None, display=None,
+                 nouns=None):
         super().__init__(machine, symbols)
         self.executive = executive
         self.restarts = restarts
         self.display = display
+        self.typed = dict(nouns or {})   # noun -> [agc.sched.nouns.Component]: the rope's own
         self.reset()
 
     def reset(self) -> None:
@@ -201,6 +203,8 @@ class Pinball(Service):
             n = int("".join(self.noun))
         except ValueError:
             return self._oprerr()
+        if n in self.typed:
+            return self._typed_verb(v, n)
         noun = NOUNS.get(n)
         base = v - 10 if 11 <= v <= 17 else v
         if noun is None or not (base in DISPLAY_VERBS or v in LOAD_VERBS):
@@ -221,6 +225,33 @@ class Pinball(Service):
 
     def _channel_noun(self) -> bool:
         return NOUNS[self.vn[1]][2] == "channel"
+
+    def _typed_verb(self, v: int, n: int) -> None:
+        """A noun of the rope's noun table (agc.sched.nouns): display and load verbs."""
+        from .nouns import display as show
+
+        comps = self.typed[n]
+        self.vn = (v, n)
+        base = v - 10 if 11 <= v <= 17 else v
+        if v in LOAD_VERBS:
+            if any(k >= len(comps) for k in LOAD_VERBS[v]):
+                return self._oprerr()
+            self.loading = list(LOAD_VERBS[v])
+            return self._next_load()
+        if base == 6:
+            for k, comp in enumerate(comps):
+                self.regs[k] = show(comp, self.m.mem)
+        elif base in (1, 2, 3, 4, 5):
+            for r, k in enumerate(DISPLAY_VERBS[base]):
+                if k >= len(comps):
+                    return self._oprerr()
+                self.regs[r] = [" "] + list(f"{int(self.m.mem[comps[k].address]) & M15:05o}")
+        else:
+            return self._oprerr()
+        if v != base:
+            self.monitor = (base, n)
+            self.next_monitor = self.m.mct + round(Lay.MCT_PER_SECOND)
+        return None
 
     def _run_verb(self) -> None:
         v, n = self.vn
@@ -326,6 +357,13 @@ class Pinball(Service):
             return self._run_verb()
         v, n = self.vn
         k = self.loading.pop(0)
+        if n in self.typed:
+            from .nouns import load
+
+            if not load(self.typed[n][k], self.m.mem, self.entry, self.sign):
+                self.loading.insert(0, k)
+                return self._oprerr()
+            return self._next_load()
         word = self._to_word(n, self.entry, self.sign)
         if word is None:
             self.loading.insert(0, k)
@@ -488,7 +526,11 @@ class Pinball(Service):
             self.set_e(C.DSPTAB, (~p & M15) if not p & 0o40000 else p)
             self._show()
         if self.monitor is not None and now >= self.next_monitor and self.mode is None:
-            self._display(*self.monitor)
+            base, n = self.monitor
+            if n in self.typed:
+                self._typed_verb(base + 10, n)
+            else:
+                self._display(base, n)
             self.next_monitor = now + round(Lay.MCT_PER_SECOND)
             self._show()
 
