@@ -368,7 +368,8 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("rope", nargs="?", help="rope image (.bin/.binsource) or source (.agc); "
                    "default: the project rope (its PINBALL answers the keys)")
     k.add_argument("--demo", action="store_true", help="the hand-encoded demonstration rope")
-    k.add_argument("--pad", help="pad load (TOML) to apply first (.agc ropes)")
+    k.add_argument("--pad", "--load", dest="pad",
+                   help="pad load (TOML) to apply first (.agc ropes)")
     k.add_argument("--headless", action="store_true", help="no terminal UI: serve the socket only")
     k.add_argument("--host", default="127.0.0.1")
     k.add_argument("--port", type=int, default=19797, help="TCP port (LM 19797, CM 19697)")

@@ -15,7 +15,9 @@ off).  Verbs 01-05 (octal display), 06 (decimal), 07 (DP decimal), 11-17 (monito
 21-25 (loads), 27 (fixed memory), 32/33/34 (recycle / proceed / terminate), 35 (lamp test, 5 s),
 36 (fresh start), 37 (change program: 00).  Nouns 01/02/03 (machine address to be specified, as
 fraction / whole / degrees), 06 (option codes), 08 (alarm data), 09 (alarm codes), 10 (channel
-to be specified), 20 (ICDU angles), 21 (PIPAs), 36 (LGC clock), 65 (sampled LGC time).
+to be specified), 20 (ICDU angles), 21 (PIPAs), 25 (checklist code), 36 (LGC clock), 65
+(sampled LGC time); request verbs 50, 97, 99 shown by a program through NVSUB; FLASHON and
+FLASHOFF.
 Everything else answers OPR ERR.  Not yet: the extended verbs, a noun table driven by the typed
 symbol table (docs/dsky.md).
 """
@@ -45,10 +47,14 @@ KEYS = {0o01: "1", 0o02: "2", 0o03: "3", 0o04: "4", 0o05: "5", 0o06: "6", 0o07: 
 # nouns: number -> (components, scale per component, fixed address or None = to be specified)
 #   scales: "octal", "fraction" (.XXXXX), "whole", "degrees" (XXX.XX of a 15-bit CDU word),
 #   "hours"/"minutes"/"seconds" of a DP centisecond clock
-OPTION1, ALMCADR, LOADSTAT = 0o1144, 0o1363, 0o1014
+OPTION1, ALMCADR, LOADSTAT, DSPTEM1 = 0o1144, 0o1363, 0o1014, 0o1045
+# request verbs a program shows (with a noun) for the crew to act on, then PRO / V33 / V34:
+# 50 please perform, 97 perform engine fail procedure, 99 please enable engine
+REQUEST_VERBS = (50, 97, 99)
 NOUNS = {
     1: (3, "fraction", None), 2: (3, "whole", None), 3: (3, "degrees", None),
     6: (3, "octal", OPTION1), 8: (3, "octal", ALMCADR), 9: (3, "octal", C.FAILREG),
+    25: (3, "octal", DSPTEM1),
     10: (3, "octal", "channel"),
     20: (3, "degrees", Lay.CDUX), 21: (3, "whole", Lay.PIPAX),
     36: (3, "clock", Lay.TIME2), 65: (3, "clock", Lay.TIME2),
@@ -63,7 +69,7 @@ def _signed(w: int) -> int:
 
 
 class Pinball(Service):
-    SERVICES = ("KEYRUPT1", "CHARIN", "NVSUB", "NVSUBUSY", "ENDIDLE")
+    SERVICES = ("KEYRUPT1", "CHARIN", "NVSUB", "NVSUBUSY", "ENDIDLE", "FLASHON", "FLASHOFF")
 
     def __init__(self, machine, symbols, executive=None, restarts=None, display=None,
                  nouns=None):
@@ -429,10 +435,26 @@ class Pinball(Service):
             self.noun = list(f"{n:02d}")
         if v and n:
             self.internal = True
-            self._execute()
-            self.internal = self.mode == "data" or bool(self.loading) or self.internal
+            if v in REQUEST_VERBS and n in NOUNS and NOUNS[n][2] not in (None, "channel"):
+                # a request verb only shows its noun (octal) and waits for the crew
+                self.address, self.channel = NOUNS[n][2], None
+                for r in range(NOUNS[n][0]):
+                    self.regs[r] = [" "] + list(f"{self._word(r):05o}")
+            else:
+                self._execute()
         self._show()
         self.goto(q + 1)
+
+    def FLASHON(self) -> None:
+        """``TC FLASHON``: VERB/NOUN flashing (a program's display becomes a request)."""
+        self._flash(True)
+        self.charge(8)
+        self.goto(self.q())
+
+    def FLASHOFF(self) -> None:
+        self._flash(False)
+        self.charge(8)
+        self.goto(self.q())
 
     def NVSUBUSY(self) -> None:
         """``CAF wakeadr; TC NVSUBUSY``: the job sleeps until the crew releases the DSKY (KEY

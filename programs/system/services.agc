@@ -63,6 +63,8 @@ CHARIN		TCF	NATIVE		# the job that works one key (priority 30)
 NVSUB		TCF	NATIVE		# CAF VVNN; TC NVSUB: a program's display (L+1 busy, L+2 done)
 NVSUBUSY	TCF	NATIVE		# CAF wakeadr; TC NVSUBUSY: sleep until KEY REL
 ENDIDLE		TCF	NATIVE		# TC ENDIDLE: sleep until V34 (L+1), V33/PRO (L+2), data (L+3)
+FLASHON		TCF	NATIVE		# TC FLASHON: VERB/NOUN flash on (a request to the crew)
+FLASHOFF	TCF	NATIVE
 
 NATIVE		TCF	NATIVE		# no native services: stop here
 

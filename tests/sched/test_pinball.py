@@ -114,11 +114,17 @@ def test_v05n09_after_a_forced_alarm_and_rset():
 from sched.rope import build, log, restart_table  # noqa: E402  (tests/ is on sys.path)
 
 PROGRAM = """
+\t\tSETLOC\t1160
+FLASH\t\tERASE\t\t\t# nonzero: the program calls FLASHON
 \t\tSETLOC\t5100
 PJOB\t\tCAF\tVNCODE
 \t\tTC\tNVSUB
 \t\tTC\tBUSY
-\t\tTC\tENDIDLE
+\t\tCA\tFLASH
+\t\tEXTEND
+\t\tBZF\tNOFLASH
+\t\tTC\tFLASHON
+NOFLASH\t\tTC\tENDIDLE
 \t\tTC\tTERM
 \t\tTC\tPROCEED
 \t\tTC\tDATAIN
@@ -210,3 +216,19 @@ def test_v27_v07_and_nouns_06_08_10():
     assert shown & ~0o2 == int(lgc.read_channel(0o11)) & ~0o2
     d = keys(lgc, dsky, "V05N08E")
     assert (d.verb, d.noun) == ("05", "08") and not on(d, "OPR ERR")
+
+
+def test_please_perform_request_flashes_and_waits_for_pro():
+    # V50N25 (please perform, checklist code in R1) shown by a program with FLASHON, then
+    # ENDIDLE: the crew reads the checklist code and keys PRO
+    lgc, dsky = program((50 << 7) | 25)
+    lgc.machine.mem[0o1160] = 1          # FLASH: the program calls FLASHON
+    lgc.machine.mem[0o1045] = 0o203      # DSPTEM1: the checklist code
+    lgc.run(seconds=1.5)
+    d = dsky.poll()
+    assert (d.verb, d.noun, d.r1) == ("50", "25", " 00203") and on(d, "VERB/NOUN FLASH")
+    dsky.press("PRO")
+    lgc.run(seconds=0.5)
+    dsky.release_pro()
+    lgc.run(seconds=0.5)
+    assert log(lgc) == [2] and not on(dsky.poll(), "VERB/NOUN FLASH")
