@@ -217,6 +217,9 @@ class Pinball(Service):
             return self._oprerr()
         if base == 27 and noun[2] is not None:  # fixed memory: a machine address noun only
             return self._oprerr()
+        # REF §9: an octal-only noun with a decimal verb, a decimal-only noun with an octal one
+        if (noun[1] == "octal" and base in (6, 7)) or (noun[1] == "clock" and base <= 5):
+            return self._oprerr()
         self.vn = (v, n)
         self.channel = None
         if noun[2] == "channel":  # channel to be specified: its number in R3 first
@@ -370,7 +373,8 @@ class Pinball(Service):
                 self.loading.insert(0, k)
                 return self._oprerr()
             return self._next_load()
-        word = self._to_word(n, self.entry, self.sign)
+        word = None if (NOUNS[n][1] == "clock" and not self.sign) else \
+            self._to_word(n, self.entry, self.sign)   # the clock nouns are decimal only
         if word is None:
             self.loading.insert(0, k)
             return self._oprerr()

@@ -97,6 +97,12 @@ def test_illegal_input_is_opr_err_and_rset_clears_it():
     assert on(keys(lgc, dsky, "V21N01E1100E8"), "OPR ERR")     # 8 is not octal
     keys(lgc, dsky, "R")
     assert on(keys(lgc, dsky, "V21N01E+"), "OPR ERR")           # the address is octal
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "V06N09E"), "OPR ERR")            # octal-only noun, decimal verb
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "V01N36E"), "OPR ERR")            # decimal-only noun, octal verb
+    keys(lgc, dsky, "R")
+    assert on(keys(lgc, dsky, "V21N09E+12345E"), "OPR ERR")     # decimal into an octal noun
 
 
 def test_v05n09_after_a_forced_alarm_and_rset():
