@@ -11,6 +11,8 @@ every module shares.
 
 from __future__ import annotations
 
+from ..word import overflow_of
+
 _M15 = 0o77777
 _M16 = 0o177777
 
@@ -33,14 +35,7 @@ def _add(a, b):
     return s
 
 
-def _ovf(v):
-    """+1 / -1 / 0: the overflow of a 16-bit value."""
-    t = v & 0o140000
-    if t == 0o040000:
-        return 1
-    if t == 0o100000:
-        return -1
-    return 0
+_ovf = overflow_of  # +1 / -1 / 0: the overflow of a 16-bit value (REF §1)
 
 
 def _pm1(o):
