@@ -101,6 +101,7 @@ class Pinball(Service):
         self.idle_waiter = None    # FCADR of a job asleep in ENDIDLE
         self.internal = False      # the display in progress came from NVSUB
         self.pro_down = False
+        self.restarted = False
 
     # --- interrupt and job ---------------------------------------------------------------------
     def KEYRUPT1(self) -> None:
@@ -114,10 +115,12 @@ class Pinball(Service):
         self.display.resume_noq()
 
     def CHARIN(self) -> None:
+        self.restarted = False
         self.key(KEYS.get(self.e(C.MPAC), None))
         self.charge(350)
         self._show()
-        self.executive.ENDOFJOB()
+        if not self.restarted:  # V36's fresh start has dropped this job already
+            self.executive.ENDOFJOB()
 
     def address_of(self, name: str) -> int:
         return int(self.sym[name])
@@ -200,6 +203,7 @@ class Pinball(Service):
         if v == 36:
             self.restarts.fresh_start(clear_failreg=True)
             self.reset()
+            self.restarted = True
             return None
         if v == 37:
             self.mode, self.noun = "prog", [" ", " "]

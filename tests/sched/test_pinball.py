@@ -238,3 +238,12 @@ def test_please_perform_request_flashes_and_waits_for_pro():
     dsky.release_pro()
     lgc.run(seconds=0.5)
     assert log(lgc) == [2] and not on(dsky.poll(), "VERB/NOUN FLASH")
+
+
+def test_v36_fresh_start_clears_the_alarms_and_goes_to_p00():
+    lgc, dsky = booted()                               # the cold start left 1107 and PROG lit
+    lgc.machine.mem[lgc.erasable["MODREG"]] = 0o77777
+    d = keys(lgc, dsky, "V36E", settle=2.5)
+    assert lgc.read("FAILREG") == 0 and "PROG" not in d.lamps
+    assert lgc.read("MODREG") == 0 and d.prog == "00"  # P00 ran after the fresh start
+    assert [r for r in lgc.os.restarts.log if r[1] == "fresh start"][-1][0] > 2 * 85333
