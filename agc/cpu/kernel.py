@@ -364,8 +364,11 @@ def tick_k(mem, chan, st, dout):
 
 
 @kernel
-def service_queue_k(mem, chan, st, ctrq, dout):
-    """Service every due counter-queue row once, in counter-address order (docs/cpu.md)."""
+def service_queue_k(mem, chan, st, ctrq, dout, native):
+    """Service every due counter-queue row once, in counter-address order (docs/cpu.md).
+    ``native``: the catch-up after a native service's MCTs, during which the CPU would have
+    serviced each row at its due times: the next pulse is due ``interval`` after this one's
+    due time (plus its own MCT), not after now, so a steady pulse train keeps its rate."""
     now = st[S_MCT]
     n = 0
     order = []
@@ -385,7 +388,10 @@ def service_queue_k(mem, chan, st, ctrq, dout):
         r = order[i]
         counter_pulse_k(mem, chan, st, dout, ctrq[r, Q_CTR], ctrq[r, Q_KIND])
         ctrq[r, Q_COUNT] -= 1
-        ctrq[r, Q_DUE] = st[S_MCT] + max(ctrq[r, Q_INTERVAL], 1)
+        if native:
+            ctrq[r, Q_DUE] = ctrq[r, Q_DUE] + 1 + max(ctrq[r, Q_INTERVAL], 0)
+        else:
+            ctrq[r, Q_DUE] = st[S_MCT] + max(ctrq[r, Q_INTERVAL], 1)
     due = NEVER
     for r in range(CTRQ_CAP):
         if ctrq[r, Q_COUNT] > 0 and ctrq[r, Q_DUE] < due:
@@ -455,7 +461,7 @@ def work_k(mem, chan, st, ctrq, dout, quiet_tc):
             st[S_DOWNRUPT_AT] = -1
             busy = True
         if st[S_CQ_DUE] <= st[S_MCT]:
-            service_queue_k(mem, chan, st, ctrq, dout)
+            service_queue_k(mem, chan, st, ctrq, dout, quiet_tc)
             busy = True
         if not busy:
             if quiet_tc:

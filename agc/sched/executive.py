@@ -325,7 +325,7 @@ class Executive(Service):
         self.m.chan[0o11] = int(self.m.chan[0o11]) & ~COMP_ACTY
         self.charge(10)
         if self.idle_since is None:
-            self.idle_since = (self.m.mct, int(self.m.st[Lay.S_ISR_MCT]))
+            self.idle_since = self._busy_clocks()
         self.set_bb(0)
         self.goto(self.address("ADVAN"))
 
@@ -347,19 +347,26 @@ class Executive(Service):
         self.charge(7)  # 110 to the job with CHANJOB's 103
         self._chanjob(self.e(C.LOC), self.e(C.BANKSET))
 
+    def _busy_clocks(self) -> tuple[int, int]:
+        """(MCT, MCTs not the idle loop's own: interrupt routines and counter cycles)."""
+        st = self.m.st
+        return self.m.mct, int(st[Lay.S_ISR_MCT]) + int(st[Lay.S_CTR_CYCLES])
+
     def _busy(self) -> None:
         if self.idle_since is not None:
-            mct0, isr0 = self.idle_since
-            isr = int(self.m.st[Lay.S_ISR_MCT]) - isr0
-            self.idle_mct += (self.m.mct - mct0) - isr
+            mct0, busy0 = self.idle_since
+            mct1, busy1 = self._busy_clocks()
+            self.idle_mct += (mct1 - mct0) - (busy1 - busy0)
             self.idle_since = None
 
     def idle_total(self) -> int:
-        """MCTs spent in the idle job (interrupt time excluded) since power-up, up to now."""
+        """MCTs spent in the idle job since power-up, up to now: interrupt time and the cycles
+        counters stole (one MCT a pulse) are busy time even while idling."""
         total = self.idle_mct
         if self.idle_since is not None:
-            mct0, isr0 = self.idle_since
-            total += (self.m.mct - mct0) - (int(self.m.st[Lay.S_ISR_MCT]) - isr0)
+            mct0, busy0 = self.idle_since
+            mct1, busy1 = self._busy_clocks()
+            total += (mct1 - mct0) - (busy1 - busy0)
         return total
 
 

@@ -186,3 +186,31 @@ def test_priochng_lets_a_higher_waiting_job_run_first():
     lgc = build(prog(body, "1, 30000, MAINJOB"), groups={1: 1})
     lgc.run(seconds=0.3)
     assert log(lgc) == [1, 4, 2]
+
+
+def test_rr_cdu_pulse_flood_raises_the_duty_cycle_by_one_mct_a_pulse():
+    # issue 6 / Apollo 11: a rendezvous-radar CDU flooding CDUT with counter pulses steals one
+    # MCT a pulse; the duty cycle (the share of MCTs outside the idle job) rises by the share
+    # of the MCTs the pulses took, whether they land in a job, an interrupt or the idle loop.
+    from agc import layout as Lay
+    from agc.system import LGC
+
+    def run(flood):
+        lgc = LGC.system()
+        lgc.load_pad("erasable_loads/system_demo.toml")   # the 2 s cycle: about half busy
+        lgc.run(seconds=2.005)
+        m0, i0 = lgc.mct, lgc.os.executive.idle_total()
+        c0 = int(lgc.machine.st[Lay.S_CTR_CYCLES])
+        if flood:   # 6 kHz-ish: a pulse every 14 MCT (13 between, 1 its own)
+            lgc.queue_counter(Lay.CDUT, "PCDU", count=10 ** 7, at=lgc.mct, interval=13)
+        lgc.run(seconds=10.0)
+        span = lgc.mct - m0
+        duty = 1 - (lgc.os.executive.idle_total() - i0) / span
+        return duty, (int(lgc.machine.st[Lay.S_CTR_CYCLES]) - c0) / span, lgc.read("CYCLES")
+
+    d0, c0, n0 = run(False)
+    d1, c1, n1 = run(True)
+    pulses_share = c1 - c0                     # the MCTs the flood's pulses took
+    assert 1 / 16 < pulses_share <= 1 / 14
+    assert abs((d1 - d0) - pulses_share) < 0.002
+    assert n1 == n0                            # the cycle still keeps up
