@@ -101,3 +101,17 @@ def test_accuracy_rejects_bad_samples(capsys):
     code, out, err = run_cli("accuracy", "--samples", "0", capsys=capsys)
     assert code != 0
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_bad_noun_table_is_one_line(tmp_path, capsys):
+    import shutil
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[1] / "programs" / "system"
+    for f in src.iterdir():
+        shutil.copy(f, tmp_path)
+    (tmp_path / "nouns.toml").write_text('[68]\ncomponents = ["NOPE"]\nformats = ["whole"]\n')
+    code, out, err = run_cli("run", str(tmp_path / "main.agc"), "--seconds", "0.1", capsys=capsys)
+    assert code == 2
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert "nouns.toml" in err and "[68]" in err and "NOPE" in err

@@ -28,7 +28,7 @@ ALLOWED = {
     # the native interpreter works on a machine it is handed (duck-typed): no cpu import
     "interp": {"word", "isa", "layout", "jit", "interp"},
     # the native operating layer drives the interpreter (CHANG2, alarms from ops)
-    "sched": {"word", "layout", "interp", "sched"},
+    "sched": {"word", "layout", "interp", "sched", "errors"},
     # float references of the ops and programs: numpy only
     "reference": {"reference", "word"},
     "system": {"word", "isa", "layout", "jit", "cpu", "rope", "snapshot", "errors", "demo",

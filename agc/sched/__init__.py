@@ -12,6 +12,7 @@ entry points of programs/system (docs/operating_layer.md).
 from __future__ import annotations
 
 from .. import layout as Lay
+from ..errors import AgcError
 from ..interp.dispatch import DANZIG, INTPRET3, NOIBNKSW, Interpreter
 from .display import Display
 from .executive import Executive
@@ -20,6 +21,10 @@ from .restart import Restarts
 from .waitlist import Waitlist
 
 INTERP_ENTRIES = ("INTPRET", "INTPRET3", "DANZIG", "NOIBNKSW")
+
+
+class MissingService(AgcError, RuntimeError):
+    """The rope jumped to an entry point that has no native service (its NATIVE stop)."""
 
 
 def _full(addr12: int) -> int:
@@ -70,8 +75,9 @@ class OperatingLayer:
 
     def _missing(self, budget) -> None:
         q = int(self.m.mem[Lay.Q]) & 0o7777
-        raise RuntimeError(f"the rope reached NATIVE (after a TC from {q - 1:04o}, BB "
-                           f"{int(self.m.mem[Lay.BB]):05o}): an entry point without its service")
+        raise MissingService(f"the rope reached NATIVE (after a TC from {q - 1:04o}, BB "
+                             f"{int(self.m.mem[Lay.BB]):05o}): an entry point without its "
+                             "service")
 
     def run(self, mct: int | None = None, *, until_mct: int | None = None):
         """Run the machine with its native services for ``mct`` cycles (or until ``until_mct``);

@@ -21,6 +21,8 @@ import re
 import tomllib
 from dataclasses import dataclass
 
+from ..errors import AgcError
+
 M15 = 0o77777
 FT, NMI = 0.3048, 1852.0
 # display format -> (SI unit it converts from, factor from that unit, decimal places)
@@ -34,8 +36,9 @@ DECLARED = {"m": ("m", 1.0), "m/s": ("m/s", 1.0), "m/cs": ("m/s", 100.0), "cs": 
             "rev": ("rad", 2 * math.pi), "ft": ("m", FT), "ft/s": ("m/s", FT)}
 
 
-class NounError(ValueError):
-    """A noun table entry that cannot be used (the message names the noun and component)."""
+class NounError(AgcError, ValueError):
+    """A noun table entry that cannot be used (the message names the file, the noun and the
+    component)."""
 
 
 @dataclass(frozen=True)
