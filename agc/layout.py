@@ -166,7 +166,7 @@ STOP_NAMES = {STOP_BUDGET: "budget", STOP_INSTR: "instructions", STOP_TRAP: "tra
               STOP_CHANNEL: "channel"}
 
 # Bump when the meaning of any array above changes (snapshots and kernel caches check it).
-KERNEL_ABI = 1
+KERNEL_ABI = 2  # 2: st[30], st[31] count the MCTs inside interrupt routines
 
 
 def fixed_index(bank: int, offset: int) -> int:
