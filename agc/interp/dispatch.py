@@ -582,21 +582,15 @@ class Interpreter:
         self._charge(cost)
         if code <= 2:
             return DANZIG
-        if code in (3, 5):  # STODL / STOVL: direct load address (or pop)
-            name = "DLOAD" if code == 3 else "VLOAD"
-            opc = (0o06 if code == 3 else 0o00) << 2 | 1
+        if code <= 6:  # STODL / STOVL (direct or popped load), STODL* / STOVL* (indexed)
+            name = "DLOAD" if code in (3, 4) else "VLOAD"
+            indexed = code in (4, 6)
+            opc = (0o06 if name == "DLOAD" else 0o00) << 2 | (3 if indexed else 1)
             where, delta, _ = self._operand(opc, name)
-            self._charge(delta + COST[name] - 3)
+            # measured: the load after a store costs 3 MCT less than the load op alone
+            # (indexed: 5 for STODL*, 4 for STOVL*)
+            self._charge(delta - ((5 if code == 4 else 4) if indexed else 3))
             self._load(name, where)
-            self._charge(-COST[name])
-            return DANZIG
-        if code in (4, 6):  # STODL* / STOVL*: indexed load address
-            name = "DLOAD" if code == 4 else "VLOAD"
-            opc = (0o06 if code == 4 else 0o00) << 2 | 3
-            where, delta, _ = self._operand(opc, name)
-            self._charge(delta + COST[name] - (5 if code == 4 else 4))
-            self._load(name, where)
-            self._charge(-COST[name])
             return DANZIG
         # STCALL: a CALL through the next word
         self.loc += 1
@@ -703,7 +697,6 @@ class Interpreter:
         return self._goto(polish)
 
     def _computed(self, name: str, where) -> int:
-        c = self.ctx
         self.loc += 1
         base = self._fetch(self.loc)
         k = self._read(where, 1)[0]

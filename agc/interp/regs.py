@@ -44,6 +44,14 @@ def _pm1(o):
     return 1 if o == 1 else (0o177776 if o == -1 else 0)
 
 
+def _ts_carry(t):
+    """``TS`` of a 16-bit sum, then ``CAF ZERO`` on the path where it did not overflow (the
+    carry step of the flight code's DP adds): (A = +1 / -1 / +0, the MCTs of ``CAF ZERO``: 0
+    when the overflowing TS skipped it, else 2)."""
+    o = _ovf(t)
+    return (_pm1(o), 0) if o else (0, 2)
+
+
 def _int(w):
     """Signed value of a 15-bit word (-0 is 0)."""
     return -(~w & _M15) if w & 0o40000 else w

@@ -43,6 +43,7 @@ from .context import MODE_DP, OpContext
 # reference (through ``regs``; tests/interp/test_fast_words.py)
 from .fastword import dmpsub as _fdmpsub, dsqsub as _fdsqsub
 from .regs import _add, _ccs, _das, _ddoubl, _dim, _dv, _incr, _mp, _oc, _ovf, _pm1, _sx
+from .regs import _ts_carry
 from .regs import _dmpsub as _dmpsub_words, _dsqsub as _dsqsub_words
 
 __all__ = [
@@ -84,12 +85,8 @@ def _overflow_fixup(c, s):
     t = _add(a, _sx(m[1]))
     m[1] = _oc(t)
     cost = 15
-    o = _ovf(t)
-    if o:
-        a = _pm1(o)
-    else:
-        a = 0
-        cost += 2                                   # CAF ZERO
+    a, dc = _ts_carry(t)
+    cost += dc
     a = _add(a, _sx(buf))
     t = _add(a, _sx(m[0]))
     m[0] = _oc(t)
@@ -189,21 +186,13 @@ def _tpagree(c):
     t = _add(a, _sx(m[2]))
     m[2] = _oc(t)
     cost += 4
-    o = _ovf(t)
-    if o:
-        a = _pm1(o)
-    else:
-        a = 0
-        cost += 2
+    a, dc = _ts_carry(t)
+    cost += dc
     t = _add(_add(a, q), _sx(m[1]))
     m[1] = _oc(t)
     cost += 6
-    o = _ovf(t)
-    if o:
-        a = _pm1(o)
-    else:
-        a = 0
-        cost += 2
+    a, dc = _ts_carry(t)
+    cost += dc
     t = _add(_add(a, q), _sx(m[0]))
     m[0] = _oc(t)
     cost += 6
@@ -525,12 +514,8 @@ def _agree(hi, lo):
     t = _add(0o040000, _sx(lo))
     lo = _oc(t)
     cost = 8
-    o = _ovf(t)
-    if o:
-        a = _pm1(o)
-    else:
-        a = 0
-        cost += 2
+    a, dc = _ts_carry(t)
+    cost += dc
     t = _add(_add(a, _POSMAX), _sx(hi))
     return _oc(t), lo, cost + 4
 

@@ -52,7 +52,7 @@ from .context import MODE_DP, MODE_VECTOR, OpContext
 from .fastword import dmpsub as _fdmpsub, dotsub as _kdotsub, sqrtsub as _ksqrtsub
 from .fastword import unitdv as _kunitdv, vsqsub as _kvsqsub, vxv as _kvxv
 from .regs import _add, _ccs as _cls, _das, _ddoubl, _dim, _dmpsub, _dsqsub, _incr, _int, _mp
-from .regs import _oc, _ovf, _pm1, _sr_edit, _sx
+from .regs import _oc, _ovf, _pm1, _sr_edit, _sx, _ts_carry
 # DV refusing a dividend not smaller than the divisor, as the kernels do (``regs._dv_strict``)
 from .regs import _dv_strict as _dv
 
@@ -127,12 +127,8 @@ def _overflow(c, hi, lo, a):
     s = _add(acc, _sx(lo))
     lo = _oc(s)
     cost = 15
-    o = _ovf(s)
-    if o:
-        acc = _pm1(o)
-    else:
-        acc = 0
-        cost += 2
+    acc, dc = _ts_carry(s)
+    cost += dc
     s = _add(_add(acc, _sx(buf)), _sx(hi))
     hi = _oc(s)
     cost += 8
