@@ -34,6 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from agc import layout as Lay  # noqa: E402
 from agc.asm import assemble, assemble_text  # noqa: E402
 from agc.cpu.machine import Machine  # noqa: E402
+from agc.interp.runner import fixed_fixed_full  # noqa: E402
 
 ORACLE_BANK = 0o30
 VAC = 0o401          # VAC1: the job's VAC area, FIXLOC
@@ -178,7 +179,7 @@ class FlightInterpreter:
         for n in ("POODOO", "BAILOUT", "ABORT", "CCSHOLE", "CURTAINS"):
             stops[int(self.symbols[n])] = n
         for a12 in stops:
-            m.set_trap(_ff_full(a12))
+            m.set_trap(fixed_fixed_full(a12))
         start = m.mct
         ctr0 = int(m.st[Lay.S_CTR_CYCLES])
         aborted = []
@@ -230,15 +231,6 @@ def _ecadr_index(ecadr: int) -> int:
     if not 0 <= ecadr < 0o4000:
         raise ValueError(f"not an erasable address: {ecadr:o}")
     return ecadr  # the flat erasable array is indexed bank*0400+offset = the ECADR itself
-
-
-def _ff_full(a12: int) -> int:
-    """Trap-space address of a fixed-fixed 12-bit address (banks 02/03)."""
-    if 0o4000 <= a12 < 0o6000:
-        return 2 * 0o2000 + (a12 - 0o4000)
-    if 0o6000 <= a12 < 0o10000:
-        return 3 * 0o2000 + (a12 - 0o6000)
-    raise ValueError(f"{a12:o} is not fixed-fixed")
 
 
 if __name__ == "__main__":

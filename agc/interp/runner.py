@@ -11,19 +11,20 @@ from .. import layout as Lay
 from .dispatch import DANZIG, INTPRET3, NOIBNKSW
 
 
-def _full(addr12: int) -> int:
+def fixed_fixed_full(addr12: int) -> int:
+    """Trap-space address of a fixed-fixed 12-bit address (where entry points live)."""
     if addr12 >= 0o6000:
         return 3 * 0o2000 + addr12 - 0o6000
     if addr12 >= 0o4000:
         return 2 * 0o2000 + addr12 - 0o4000
-    raise ValueError(f"interpreter entry {addr12:o} is not in fixed-fixed memory")
+    raise ValueError(f"entry point {addr12:o} is not in fixed-fixed memory")
 
 
 def install(machine, interp) -> dict[int, str]:
     """Set the CPU traps at the interpreter's entry points; returns {full address: name}."""
     names = {}
     for name in ("INTPRET", "INTPRET3", "DANZIG", "NOIBNKSW"):
-        full = _full(interp.traps[name])
+        full = fixed_fixed_full(interp.traps[name])
         machine.set_trap(full)
         names[full] = name
     return names

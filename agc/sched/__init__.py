@@ -14,6 +14,7 @@ from __future__ import annotations
 from .. import layout as Lay
 from ..errors import AgcError
 from ..interp.dispatch import DANZIG, INTPRET3, NOIBNKSW, Interpreter
+from ..interp.runner import fixed_fixed_full as _full
 from .display import Display
 from .executive import Executive
 from .pinball import Pinball
@@ -25,14 +26,6 @@ INTERP_ENTRIES = ("INTPRET", "INTPRET3", "DANZIG", "NOIBNKSW")
 
 class MissingService(AgcError, RuntimeError):
     """The rope jumped to an entry point that has no native service (its NATIVE stop)."""
-
-
-def _full(addr12: int) -> int:
-    if 0o4000 <= addr12 < 0o6000:
-        return 2 * 0o2000 + addr12 - 0o4000
-    if 0o6000 <= addr12 < 0o10000:
-        return 3 * 0o2000 + addr12 - 0o6000
-    raise ValueError(f"service entry {addr12:o} is not in fixed-fixed memory")
 
 
 class OperatingLayer:

@@ -10,6 +10,7 @@ have gone next.
 from __future__ import annotations
 
 from .. import layout as Lay
+from .cells import BANKRUPT
 
 M15 = 0o77777
 
@@ -94,6 +95,27 @@ class Service:
         self.set_bb(bbcon)
         self.set_superbank(bbcon)
         self.goto(genadr)
+
+    def resume_noq(self) -> None:
+        """NOQRSM: BBANK (with the superbank bits), A and L of the interrupted program back from
+        BANKRUPT, ARUPT and LRUPT; RELINT; RESUME (the rope's RESUMEX)."""
+        br = self.e(BANKRUPT)
+        self.set_superbank(br)
+        self.set_bb(br)
+        a, l = self.a15(), self.l15()  # DXCH ARUPT
+        self.set_a(self.e(Lay.ARUPT))
+        self.set_l(self.e(Lay.LRUPT))
+        self.set_e(Lay.ARUPT, a)
+        self.set_e(Lay.LRUPT, l)
+        self.relint()
+        self.goto(self.address("RESUMEX"))
+
+    def swap_q(self) -> None:
+        """QXCH QRUPT."""
+        mem = self.m.mem
+        q = int(mem[Lay.Q])
+        mem[Lay.Q] = mem[Lay.QRUPT]
+        mem[Lay.QRUPT] = q
 
     def address(self, name: str) -> int:
         return int(self.sym[name])

@@ -66,16 +66,3 @@ class Display(Service):
     def _out(self, word: int) -> None:
         self.m.chan[0o10] = word
         self.m.st[Lay.S_OUT10 + ((word >> 11) & 0o17)] = word
-
-    def resume_noq(self) -> None:
-        """NOQRSM: BBANK, A, L of the interrupted program back; RELINT; RESUME."""
-        br = self.e(C.BANKRUPT)
-        self.set_superbank(br)
-        self.set_bb(br)
-        a, l = self.a15(), self.l15()
-        self.set_a(self.e(Lay.ARUPT))
-        self.set_l(self.e(Lay.LRUPT))
-        self.set_e(Lay.ARUPT, a)
-        self.set_e(Lay.LRUPT, l)
-        self.relint()
-        self.goto(self.address("RESUMEX"))

@@ -89,7 +89,7 @@ class Pinball(Service):
         self.reg = 0                                 # the register being loaded
         self.entry = ""                              # digits keyed into it
         self.sign = ""                               # "+" / "-" (decimal) or "" (octal)
-        self.address = None                          # the specified machine address
+        self.noun_addr = None                        # the noun's (or specified) machine address
         self.channel = None                          # noun 10's channel
         self.vn = (0, 0)
         self.values: dict[int, int] = {}             # loaded words by component
@@ -108,11 +108,11 @@ class Pinball(Service):
         """From the KEYRUPT1 lead-in: a CHARIN job for the key (REF §9), then RESUME."""
         self.set_e(C.BANKRUPT, self.a15() | self.superbank_bits())
         key = int(self.m.chan[Lay.CH_MNKEYIN]) & 0o37
-        self.executive.enter_job(PRIO30, self.address_of("CHARIN"), 0, vac=False)
+        self.executive.enter_job(PRIO30, self.address("CHARIN"), 0, vac=False)
         k = self.e(C.LOCCTR) // C.CORE_SET_WORDS
         self.set_e(C.CORE_SET_0 + C.CORE_SET_WORDS * k, key)     # into the job's MPAC
         self.charge(95)
-        self.display.resume_noq()
+        self.resume_noq()
 
     def CHARIN(self) -> None:
         self.restarted = False
@@ -121,9 +121,6 @@ class Pinball(Service):
         self._show()
         if not self.restarted:  # V36's fresh start has dropped this job already
             self.executive.ENDOFJOB()
-
-    def address_of(self, name: str) -> int:
-        return int(self.sym[name])
 
     # --- keys ----------------------------------------------------------------------------------
     def key(self, name: str | None) -> None:
@@ -233,7 +230,7 @@ class Pinball(Service):
             self.regs[2] = [" "] * 6
             self._flash(True)
             return None
-        self.address = noun[2]
+        self.noun_addr = noun[2]
         return self._run_verb()
 
     def _channel_noun(self) -> bool:
@@ -295,21 +292,21 @@ class Pinball(Service):
             self.regs[1] = [sign] + list(digits[5:])
             return
         if comps == "fixed":  # V27: fixed memory at an FCADR keyed in R3
-            bank, off = (self.address >> 10) & 0o77, self.address & 0o1777
+            bank, off = (self.noun_addr >> 10) & 0o77, self.noun_addr & 0o1777
             i = bank * 0o2000 + off
             w = int(self.m.rom[i]) if 0 <= i < Lay.FIXED_WORDS else 0
             self.regs[0] = [" "] + list(f"{w:05o}")
-            self.regs[2] = [" "] + list(f"{self.address:05o}")
+            self.regs[2] = [" "] + list(f"{self.noun_addr:05o}")
             return
         for r, k in enumerate(comps):
             self.regs[r] = [" "] + list(f"{self._word(k):05o}")
         if NOUNS[n][2] is None and base != 5:  # MCTBS: R3 keeps showing the address
-            self.regs[2] = [" "] + list(f"{self.address:05o}")
+            self.regs[2] = [" "] + list(f"{self.noun_addr:05o}")
 
     def _word(self, k: int) -> int:
         if self.channel is not None:  # noun 10: the channel keyed in R3
             return int(self.m.chan[(self.channel + k) & 0o777]) & M15
-        return int(self.m.mem[(self.address + k) & 0o3777]) & M15
+        return int(self.m.mem[(self.noun_addr + k) & 0o3777]) & M15
 
     def _decimal(self, n: int, k: int) -> list[str]:
         ncomp, scale, _ = NOUNS[n]
@@ -360,9 +357,9 @@ class Pinball(Service):
                 return self._oprerr()
             v, n = self.vn
             value = int(self.entry, 8)
-            self.address = value if v == 27 else value & 0o3777
-            self.set_e(NOUNCADR, self.address & M15)
-            self.regs[2] = [" "] + list(f"{self.address:05o}")
+            self.noun_addr = value if v == 27 else value & 0o3777
+            self.set_e(NOUNCADR, self.noun_addr & M15)
+            self.regs[2] = [" "] + list(f"{self.noun_addr:05o}")
             if self._channel_noun():
                 self.channel = value & 0o777
             self.mode = None
@@ -383,7 +380,7 @@ class Pinball(Service):
             self.loading.insert(0, k)
             return self._oprerr()
         self.set_e((XREG, YREG, ZREG)[k], word)
-        self.set_e((self.address + k) & 0o3777, word)
+        self.set_e((self.noun_addr + k) & 0o3777, word)
         return self._next_load()
 
     def _to_word(self, n: int, digits: str, sign: str):
@@ -413,7 +410,7 @@ class Pinball(Service):
             return self._oprerr()
         self.mode = None
         self._flash(False)
-        self.executive.enter_job(0o3000, self.address_of("GOTOP00H"), 0, vac=False)
+        self.executive.enter_job(0o3000, self.address("GOTOP00H"), 0, vac=False)
         return None
 
     # --- program displays (NVSUB, NVSUBUSY, ENDIDLE) --------------------------------------------
@@ -445,7 +442,7 @@ class Pinball(Service):
             self.internal = True
             if v in REQUEST_VERBS and n in NOUNS and NOUNS[n][2] not in (None, "channel"):
                 # a request verb only shows its noun (octal) and waits for the crew
-                self.address, self.channel = NOUNS[n][2], None
+                self.noun_addr, self.channel = NOUNS[n][2], None
                 for r in range(NOUNS[n][0]):
                     self.regs[r] = [" "] + list(f"{self._word(r):05o}")
             else:
@@ -492,7 +489,7 @@ class Pinball(Service):
         self._flash(False)
         if self.idle_waiter is None:
             if answer == -1:
-                self.executive.enter_job(0o3000, self.address_of("GOTOP00H"), 0, vac=False)
+                self.executive.enter_job(0o3000, self.address("GOTOP00H"), 0, vac=False)
             return None
         cadr, self.idle_waiter = self.idle_waiter, None
         self.executive.wake(cadr, {-1: 0, 1: 1, 0: 2}[answer])

@@ -162,10 +162,7 @@ class Waitlist(Service):
     def T3RUPT(self) -> None:
         """From the T3RUPT lead-in (A = the interrupted BBANK): dispatch the first task."""
         self.set_e(C.BANKRUPT, self.a15() | self.superbank_bits())
-        mem = self.mem
-        q = int(mem[Lay.Q])
-        mem[Lay.Q] = mem[Lay.QRUPT]
-        mem[Lay.QRUPT] = q
+        self.swap_q()
         self._dispatch_first()
 
     def _dispatch_first(self) -> None:
@@ -204,18 +201,6 @@ class Waitlist(Service):
 
     def resume(self) -> None:
         """RESUME: Q, BBANK, A, L of the interrupted program back; RELINT; RESUME."""
-        mem = self.mem
-        br = self.e(C.BANKRUPT)
-        self.set_superbank(br)
-        q = int(mem[Lay.Q])
-        mem[Lay.Q] = mem[Lay.QRUPT]
-        mem[Lay.QRUPT] = q
-        self.set_bb(br)
-        a, l = self.a15(), self.l15()  # DXCH ARUPT
-        self.set_a(self.e(Lay.ARUPT))
-        self.set_l(self.e(Lay.LRUPT))
-        self.set_e(Lay.ARUPT, a)
-        self.set_e(Lay.LRUPT, l)
-        self.relint()
+        self.swap_q()
         self.charge(12)
-        self.goto(self.address("RESUMEX"))
+        self.resume_noq()
