@@ -92,8 +92,27 @@ def _system_lgc(source, engine: str, mask: int):
 SYSTEM_DEMO_PAD = Path(__file__).resolve().parents[1] / "erasable_loads" / "system_demo.toml"
 
 
+def cmd_scenario(args) -> int:
+    """agc run SCENARIO.toml: a scripted program-sequence run (docs/scenarios.md)."""
+    from .scenario import load_scenario, run_scenario, summary, write_outputs
+    from .scenario.output import digest
+    from .scenario.runner import progress_bar
+
+    sc = load_scenario(args.rope)
+    out = Path(args.out) if args.out else Path("runs") / sc.name
+    show = None if args.quiet else progress_bar()
+    run = run_scenario(sc, seed=args.seed, progress=show)
+    write_outputs(run, out, plots=sc.outputs["plots"] and not args.no_plots)
+    print(summary(run, digest(run)), end="")
+    print(f"outputs in {out}/")
+    return 0 if run.ok else 1
+
+
 def cmd_run(args) -> int:
     from .system import SYSTEM_SOURCE
+
+    if args.rope is not None and args.rope.lower().endswith(".toml"):
+        return cmd_scenario(args)
 
     system = args.rope is None and not args.demo
     rope = str(SYSTEM_SOURCE) if system else args.rope
@@ -332,15 +351,21 @@ def cmd_dsky(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="agc", description="Apollo LM Guidance Computer emulator")
     sub = p.add_subparsers(dest="cmd")
-    r = sub.add_parser("run", help="run a rope (default: the project rope's demo cycle) and report")
-    r.add_argument("rope", nargs="?", help="rope image (.bin/.binsource) or AGC source (.agc, "
-                   "run with the native operating layer); default: programs/system/main.agc "
-                   "with erasable_loads/system_demo.toml")
+    r = sub.add_parser("run", help="run a scenario (.toml) or a rope (default: the project "
+                       "rope's demo cycle) and report")
+    r.add_argument("rope", nargs="?", help="a scenario (.toml, docs/scenarios.md), a rope image "
+                   "(.bin/.binsource) or AGC source (.agc, run with the native operating layer); "
+                   "default: programs/system/main.agc with erasable_loads/system_demo.toml")
     r.add_argument("--demo", action="store_true", help="the hand-encoded demonstration rope")
     r.add_argument("--pad", help="pad load (TOML) to apply before running (.agc ropes)")
     r.add_argument("--seconds", type=float, default=10.0, help="LGC seconds to run (default 10)")
     r.add_argument("--engine", choices=("kernel", "reference"), default="kernel")
     r.add_argument("--no-alarms", action="store_true", help="disable the hardware restart alarms")
+    r.add_argument("--out", help="scenarios: the output folder (default runs/NAME)")
+    r.add_argument("--seed", type=int, help="scenarios: the seed of the dispersions (default: "
+                   "the scenario's)")
+    r.add_argument("--no-plots", action="store_true", help="scenarios: skip the PNG plots")
+    r.add_argument("--quiet", action="store_true", help="scenarios: no progress bar")
     r.set_defaults(func=cmd_run)
     t = sub.add_parser("trace", help="per-instruction trace and final state (docs/trace.md)")
     t.add_argument("rope", help="rope image (.bin)")

@@ -31,6 +31,10 @@ ALLOWED = {
     "sched": {"word", "layout", "interp", "sched", "errors"},
     # float references of the ops and programs: numpy only
     "reference": {"reference", "word"},
+    # the world ties the machine's devices to the plant on one clock (agc/world.py)
+    "world": {"layout", "devices", "plant"},
+    # scenarios build an LGC, a world and its devices, and write what they did
+    "scenario": {"layout", "devices", "plant", "world", "errors", "system", "scenario"},
     "system": {"word", "isa", "layout", "jit", "cpu", "rope", "snapshot", "errors", "demo",
                "binsource", "asm", "sched", "interp", "padload"},
 }

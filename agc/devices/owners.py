@@ -24,7 +24,8 @@ class DeviceConflict(ValueError):
 
 # The devices of this package (their modules say why)
 DSKY = Owns("DSKY", {Lay.CH_MNKEYIN: 0o37, Lay.CH_CHAN32: 0o20000})
-IMU = Owns("IMU", {}, (Lay.CDUX, Lay.CDUY, Lay.CDUZ, Lay.PIPAX, Lay.PIPAY, Lay.PIPAZ))
+IMU = Owns("IMU", {Lay.CH_CHAN30: 0o76400},   # operate, cage, CDU fail, IMU fail, turn-on, temp
+           (Lay.CDUX, Lay.CDUY, Lay.CDUZ, Lay.PIPAX, Lay.PIPAY, Lay.PIPAZ))
 
 
 def check(devices) -> None:

@@ -8,3 +8,4 @@
 $erasable.agc
 $leadins.agc
 $services.agc
+$radar.agc

@@ -40,21 +40,21 @@ def _cdu(lgc):
 
 def test_cdu_counters_follow_the_gimbals_within_one_count():
     lgc = LGC.demo()                                # any rope: the counters are hardware
-    imu = Imu(lgc)
+    imu = Imu(lgc.machine)
     rng = np.random.default_rng(7)
     for _ in range(20):
         o, i = rng.uniform(-math.pi, math.pi, 2)
         m = rng.uniform(-1.4, 1.4)
-        imu.update(body_from_gimbals(o, i, m))
+        imu.send(body_from_gimbals(o, i, m))
         lgc.run(seconds=2.6)                       # up to 16384 counts at 6564 a second
         want = [counts(o), counts(i), counts(m)]
         for got, w in zip(_cdu(lgc), want):
             d = (got - w) % 2 ** 15
             assert min(d, 2 ** 15 - d) <= 1
     # the counts' rate: a 90° turn is 8192 counts, about 1.25 s at the fast rate
-    imu.update(body_from_gimbals(0, 0, 0))
+    imu.send(body_from_gimbals(0, 0, 0))
     lgc.run(seconds=1.5)
-    imu.update(body_from_gimbals(math.pi / 2, 0, 0))
+    imu.send(body_from_gimbals(math.pi / 2, 0, 0))
     lgc.run(seconds=1.0)
     assert 0 < _cdu(lgc)[0] < 0o20000               # still counting
     lgc.run(seconds=0.5)
@@ -64,13 +64,13 @@ def test_cdu_counters_follow_the_gimbals_within_one_count():
 def test_pipa_counts_integrate_the_velocity_within_one_pulse():
     lgc = LGC.demo()
     lgc.machine.mem[Lay.PIPAX:Lay.PIPAZ + 1] = 0
-    imu = Imu(lgc)
+    imu = Imu(lgc.machine)
     rng = np.random.default_rng(11)
     total = np.zeros(3)
     for _ in range(50):
         dv = rng.uniform(-0.3, 0.5, 3)
         total += dv
-        imu.update(np.eye(3), dv)
+        imu.send(np.eye(3), dv)
         lgc.run(seconds=0.01)
     lgc.run(seconds=0.2)
     # the demo rope reads and zeroes PIPAX in T3RUPT (PIPSUM); Y and Z accumulate in place
