@@ -104,34 +104,44 @@ class World:
     def step(self, until_mct: int | None = None) -> None:
         """One world step (shorter if ``until_mct`` comes first)."""
         m = self.machine
-        engine, on, cmd = self._commands()
-        span = self.burn_step if (on or self.state.thrust > 0.0) else self.coast_step
+        span = self._span()
         end = m.mct + span if until_mct is None else min(until_mct, m.mct + span)
         while m.mct < end:
             due = min(self._due(d) for d in self.devices.values())
             stop = self.lgc.run(until_mct=min(end, max(due, m.mct + 1)))
+            for d in self.devices.values():
+                t = d.next_event()
+                if t is not None and t <= m.mct:
+                    d.service(m.mct)
             if stop is not None and stop.reason == Lay.STOP_CHANNEL:
                 if self.log_channels:
                     self.channel_log.append((m.mct, stop.channel, stop.value))
                 for d in self._watch.get(stop.channel, ()):
                     d.channel_written(stop.channel, stop.value, m.mct)
-            for d in self.devices.values():
-                t = d.next_event()
-                if t is not None and t <= m.mct:
-                    d.service(m.mct)
+                # a command changed at this MCT: the plant flies to here with the old ones
+                break
         engine, on, cmd = self._commands()
-        att = self.imu.attitude_error(self.state.cbi) if self.imu is not None else None
+        att = self._attitude_error()
         n = m.mct - self.state.mct
         t0 = self.state.mct
         self.state, dv = self.plant.advance(self.state, n, engine=engine, on=on,
                                             thrust_cmd=cmd, att_error=att)
         self.last = self.truth(dv=dv, dt=(m.mct - t0) * Lay.MCT_SECONDS)
-        engine, on, cmd = self._commands()
-        self.last.horizon = self.burn_step if (on or self.state.thrust > 0.0) else self.coast_step
+        self.last.horizon = self._span()
         if self.on_advance is not None:
             self.on_advance(self)
         for d in self.devices.values():
             d.update(self.last)
+
+    def _attitude_error(self):
+        return self.imu.attitude_error(self.state.cbi) if self.imu is not None else None
+
+    def _span(self) -> int:
+        """The next step's length: short while an engine burns or tails off, or the control
+        model is flying the attitude; long in free coast."""
+        engine, on, cmd = self._commands()
+        busy = on or self.state.thrust > 0.0 or self._attitude_error() is not None
+        return self.burn_step if busy else self.coast_step
 
     @staticmethod
     def _due(d) -> int:

@@ -174,7 +174,7 @@ DPS = Engine("DPS", max_thrust=10500.0 * LBF, min_thrust=1050.0 * LBF,
 
 # Ascent engine: fixed 3463 lbf, Isp 309.3 s (AN-1.3 5.5); the 0.05 s lag is our choice.
 APS = Engine("APS", max_thrust=3463.0 * LBF, min_thrust=3463.0 * LBF,
-             isp_table=((3463.0 * LBF, 309.3),), lag_s=0.05, throttleable=False)
+             isp_table=((3463.0 * LBF, 309.3),), lag_s=0.086, throttleable=False)
 
 
 # -- state and control -------------------------------------------------------------------------

@@ -12,7 +12,7 @@ import numpy as np
 from .. import layout as Lay
 from ..devices.dsky import Dsky
 from ..devices.engine import Engines
-from ..devices.imu import CDU_COUNTS, Imu, body_from_gimbals, counts, gimbal_angles
+from ..devices.imu import CDU_COUNTS, CDU_INTERVAL, Imu, body_from_gimbals, counts, gimbal_angles
 from ..errors import AgcError, ScenarioError
 from ..plant.csm import CSM
 from ..plant.lm import LMPlant, LMState, quat_from_dcm
@@ -186,13 +186,16 @@ class Sampler:
     def step(self, world: World) -> None:
         # called after the plant advanced, before the devices were told: the CDU counters now
         # hold the pulses of the previous truth, the state is the new truth (docs/scenarios.md)
+        # The PIPA pulses of a step are queued when the step ends, so the counts lag the truth
+        # by one step (<= 20 ms in a burn): dv_sm is the sensed velocity through the previous
+        # step, what the counts stand for (docs/scenarios.md).
         m = world.machine
-        if world.last.dv is not None and world.imu is not None:
-            self.dv_sm += world.imu.csi @ world.last.dv
-            self.dv_inertial += world.last.dv
         if m.mct >= self.next:
             self.next = m.mct + self.every
             self.sample(world)
+        if world.last.dv is not None and world.imu is not None:
+            self.dv_sm += world.imu.csi @ world.last.dv
+            self.dv_inertial += world.last.dv
 
     def sample(self, world: World) -> None:
         m, s = world.machine, world.state
@@ -380,9 +383,11 @@ def metrics(run: Run, world: World) -> dict:
     s = run.samples
     out: dict = {}
     out["duration_s"] = float(s["t"][-1])
-    # from the second sample on: the first is taken at power-up, before the CDUs count up
-    err = s["cdu_error"][1:] if len(s["cdu_error"]) > 1 else s["cdu_error"]
-    out["cdu_error_max_counts"] = int(np.abs(err).max())
+    # after the CDUs' count-up from zero at power-up (at the fast rate, one count every
+    # CDU_INTERVAL + 1 MCT plus the wait for an instruction boundary)
+    up = np.abs(s["cdu_error"][0]).max() * (CDU_INTERVAL + 3) * Lay.MCT_SECONDS
+    err = s["cdu_error"][s["t"] - s["t"][0] > up]
+    out["cdu_error_max_counts"] = int(np.abs(err).max()) if len(err) else 0
     weight = world.imu.weight
     out["pipa_error_max_pulses"] = float(np.abs(s["pipa"] - s["dv_sm"] / weight).max())
     out["dv_truth_mps"] = float(np.linalg.norm(s["dv_sm"][-1]))

@@ -86,3 +86,110 @@ def test_gimbal_lock_is_the_middle_gimbal_at_90_degrees():
     assert m == pytest.approx(math.pi / 2)
     assert counts(m) == 0o20000
     assert CDU_LSB == pytest.approx(2 * math.pi / 32768)
+
+
+# --- CDU drive, gyro torquing, errors, counting between updates (issue 6) --------------------
+from agc.devices.imu import (COARSE_COUNTS, GYRO_PULSE, ImuErrors, rotation,  # noqa: E402
+                             rotation_vector)
+from agc.devices.truth import Truth  # noqa: E402
+
+
+def _truth(cbi, mct=0, w=(0.0, 0.0, 0.0), dv=None, dt=0.0, horizon=0):
+    return Truth(mct=mct, r=np.array([1.8e6, 0, 0]), v=np.zeros(3), cbi=np.asarray(cbi),
+                 w_body=np.asarray(w, dtype=float), csel=np.eye(3), moon_omega=0.0, dv=dv,
+                 dt=dt, horizon=horizon)
+
+
+def test_coarse_align_pulses_turn_the_gimbals_four_counts_each():
+    # Luminary COARS: (THETAD - CDU) shifted right 2 is the pulse count, so a pulse = 4 counts
+    lgc = LGC.demo()
+    m = lgc.machine
+    cbi = body_from_gimbals(0.2, -0.1, 0.05)           # SM = inertial: cbs = cbi
+    imu = Imu(m)
+    imu.update(_truth(cbi))
+    before = [counts(a) for a in gimbal_angles(cbi)]
+    m.chan[Lay.CH_CHAN12] |= 0o50                       # bits 4 (coarse align) and 6
+    m.dout[Lay.CDUXCMD, 0] += 25
+    m.dout[Lay.CDUZCMD, 0] -= 10
+    imu.update(_truth(cbi))                             # the body has not moved
+    after = [counts(a) for a in imu.gimbals(cbi)]
+    assert (after[0] - before[0]) % 32768 == 25 * COARSE_COUNTS
+    assert after[1] == before[1]
+    assert (after[2] - before[2]) % 32768 == (-10 * COARSE_COUNTS) % 32768
+    lgc.run(mct=40000)
+    assert _cdu(lgc) == after                           # and the CDUs counted the move
+
+
+def test_error_counters_command_the_body_not_the_gimbals():
+    lgc = LGC.demo()
+    m = lgc.machine
+    cbi = body_from_gimbals(0.1, 0.2, 0.3)
+    imu = Imu(m)
+    imu.update(_truth(cbi))
+    assert imu.attitude_error(cbi) is None              # counters not enabled
+    m.chan[Lay.CH_CHAN12] |= 0o40                       # bit 6 only: attitude error
+    m.dout[Lay.CDUYCMD, 0] += 10
+    imu.update(_truth(cbi))
+    err = imu.attitude_error(cbi)
+    # turning the body by err puts the inner gimbal 40 counts on, the others where they were
+    want = rotation(err) @ cbi
+    got = gimbal_angles(want)
+    assert got[1] - 0.2 == pytest.approx(10 * COARSE_COUNTS * CDU_LSB, abs=1e-12)
+    assert got[0] == pytest.approx(0.1, abs=1e-12) and got[2] == pytest.approx(0.3, abs=1e-12)
+    assert np.allclose(imu.csi, np.eye(3))              # the stable member stayed put
+    imu.channel_written(Lay.CH_CHAN12, 0, 0)            # dropping bit 6 clears the counters
+    m.chan[Lay.CH_CHAN12] = 0o40
+    assert np.allclose(imu.attitude_error(cbi), 0.0)
+
+
+def test_gyro_pulses_turn_the_stable_member_about_the_selected_axis():
+    lgc = LGC.demo()
+    m = lgc.machine
+    imu = Imu(m)
+    # bit 6 power, bits 8,7 = 10: the Y gyro, bit 9: negative
+    m.chan[Lay.CH_CHAN14] |= 0o40 | 0o200 | 0o400
+    m.dout[Lay.GYROCMD, 0] += 5825                      # 5825 x 2^-21 rev = 0.99993 deg
+    imu.update(_truth(np.eye(3)))
+    angle = 5825 * 2 * math.pi / 2 ** 21
+    assert GYRO_PULSE == pytest.approx(math.radians(0.61798 / 3600), rel=1e-4)
+    assert np.allclose(rotation_vector(imu.csi), [0.0, -angle, 0.0], atol=1e-13)
+
+
+def test_cdus_count_with_the_gimbals_between_updates():
+    # a constant body rate: the pulses of one update are spread over the next span, so at
+    # any time within it the counter is never behind the truth and at most one count ahead
+    lgc = LGC.demo()
+    m = lgc.machine
+    w = np.radians([0.3, -0.5, 0.2])
+    cbi0 = body_from_gimbals(0.4, 1.0, -0.3)
+    imu = Imu(m)
+    imu.update(_truth(cbi0))                            # at rest: count up from zero
+    lgc.run(mct=150000)
+    t0 = m.mct
+    span = 85333
+    worst = 0
+
+    def body(t):
+        return rotation(w * (t - t0) * Lay.MCT_SECONDS) @ cbi0
+
+    for _ in range(5):                                  # five updates, 1 s apart
+        imu.update(_truth(body(m.mct), mct=m.mct, w=w, horizon=span))
+        for _ in range(10):
+            lgc.run(mct=span // 10)
+            g = [counts(a) for a in imu.gimbals(body(m.mct))]
+            for c, want in zip(_cdu(lgc), g):
+                worst = max(worst, abs((c - want + 16384) % 32768 - 16384))
+    assert worst <= 1
+
+
+def test_table_1_1_errors_are_drawn_once_and_applied():
+    rng = np.random.default_rng(11)
+    e = ImuErrors(rng)
+    # 1 sigma: bias 0.2 cm/s^2, SF 100 ppm, misalignment 0.1 mr, drift 10 meru
+    assert np.all(np.abs(e.bias) < 5 * 0.002)
+    assert np.all(np.abs(e.sf) < 5 * 100e-6)
+    assert np.all(np.abs(e.drift) < 5 * 10 * 0.015 / 3600 * math.pi / 180)
+    dv = np.array([1.0, -2.0, 0.5])
+    want = (np.eye(3) + np.diag(e.sf) + e.misalign) @ dv + e.bias * 2.0
+    assert np.allclose(e.sense(dv, 2.0), want)
+    assert np.allclose(ImuErrors(np.random.default_rng(11)).bias, e.bias)   # seeded
