@@ -105,7 +105,11 @@ class World:
         """One world step (shorter if ``until_mct`` comes first)."""
         m = self.machine
         span = self._span()
-        end = m.mct + span if until_mct is None else min(until_mct, m.mct + span)
+        # steps end on a grid of their span, so that an overshoot (a native service or an
+        # interpretive op can carry the machine a few ms past a target) does not accumulate
+        end = (m.mct // span + 1) * span
+        if until_mct is not None:
+            end = min(until_mct, end)
         while m.mct < end:
             due = min(self._due(d) for d in self.devices.values())
             stop = self.lgc.run(until_mct=min(end, max(due, m.mct + 1)))

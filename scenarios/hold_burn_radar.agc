@@ -10,7 +10,9 @@
 #		     sending THRPULS throttle pulses (THRUST, channel 14 bit 4), and shuts it
 #		     down (bit 14) once PIPAX has counted DVPULSES pulses (1 cm/s each);
 #		  3. reads a radar each pass, cycling through RR range, RR range rate, LR
-#		     velocity X, Y, Z and LR altitude (radar.agc stores the words).
+#		     velocity X, Y, Z and LR altitude (radar.agc stores the words), with the
+#		     RR on auto track (channel 12 bit 14) and the LR antenna commanded to
+#		     position 2 (bit 13).
 #		Restart group 1 starts the task (the scenario's pad load sets its phase).
 
 $../programs/system/system.agc
@@ -46,6 +48,9 @@ HOLDTASK	CAF	TENCS		# again in 100 ms
 		EXTEND
 		WOR	CHAN12
 		CAF	HBIT14		# RR auto track on
+		EXTEND
+		WOR	CHAN12
+		CAF	HBIT13		# LR to position 2 (hover: the antenna along the body)
 		EXTEND
 		WOR	CHAN12
 

@@ -268,9 +268,11 @@ def counter_pulse_k(mem, chan, st, dout, ctr, kind):
             v = add16_k(sx_k(v), 0o177776) & M15
             dout[ctr, 0] += 1
     elif kind == SHINC or kind == SHANC:
-        if v & 0o20000:
+        # 15 data bits: Luminary's RADAREAD takes bit 15 of RNRAD (DOUBLE, MASK BIT1) as the
+        # top of a 15-bit count (docs/cpu.md)
+        if v & 0o40000:
             ovf = 1
-        v = ((v << 1) + (1 if kind == SHANC else 0)) & 0o37777
+        v = ((v << 1) + (1 if kind == SHANC else 0)) & 0o77777
     mem[ctr] = v
     st[S_MCT] += 1
     st[S_CTR_CYCLES] += 1

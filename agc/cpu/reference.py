@@ -372,8 +372,8 @@ class _Cpu:
                 self.dout[ctr, 0] += 1
             return
         elif kind == Lay.SHINC or kind == Lay.SHANC:
-            overflow = bool(x & 0o20000)
-            mem[ctr] = ((x << 1) + (1 if kind == Lay.SHANC else 0)) & 0o37777
+            overflow = bool(x & 0o40000)     # 15 data bits (docs/cpu.md)
+            mem[ctr] = ((x << 1) + (1 if kind == Lay.SHANC else 0)) & 0o77777
             return  # SHINC/SHANC overflow has no CPU side effect here
         # AMBIGUITY: only a PINC overflow has side effects (TIME2 carry, T3/T4/T5RUPT), as in
         # the PINC row of the docs/cpu.md table; MINC ("—") and SHINC/SHANC overflows of a

@@ -149,7 +149,23 @@ class Terrain:
         if f0 == 0.0:
             return 0.0
         top = self.moon.radius + self.max_height
-        t, f = 0.0, f0
+        # Nothing can be hit before the ray reaches the sphere through the highest terrain:
+        # start there (for flat terrain that sphere is the surface, and the answer).
+        pd, pp = float(p @ d), float(p @ p)
+        disc = pd * pd - (pp - top * top)
+        if pp > top * top:
+            if disc < 0.0 or pd >= 0.0:
+                return None                   # misses (or leaves) the highest sphere
+            t0 = -pd - float(np.sqrt(disc))
+            if t0 > max_range:
+                return None
+            if self.kind == "flat":
+                return t0
+        else:
+            t0 = 0.0
+        t, f = t0, self.altitude(p + t0 * d)
+        if f <= 0.0:
+            return t0
         while t < max_range:
             x = p + t * d
             if float(x @ d) >= 0.0 and float(np.sqrt(x @ x)) > top:

@@ -16,7 +16,7 @@ COLUMNS = {  # sample array -> CSV column names (vectors get one column a compon
     "r": ("x_m", "y_m", "z_m"), "v": ("vx_mps", "vy_mps", "vz_mps"),
     "q": ("q0", "q1", "q2", "q3"), "w": ("wx_rps", "wy_rps", "wz_rps"),
     "gimbals": ("oga_rad", "iga_rad", "mga_rad"), "cdu": ("cdux", "cduy", "cduz"),
-    "cdu_error": ("cdux_err", "cduy_err", "cduz_err"),
+    "cdu_error": ("cdux_err", "cduy_err", "cduz_err"), "cdu_rr": ("cdut", "cdus"),
     "pipa": ("pipax", "pipay", "pipaz"), "dv_sm": ("dvx_sm_mps", "dvy_sm_mps", "dvz_sm_mps"),
     "channels": ("ch11", "ch12", "ch13", "ch14", "ch30", "ch33"),
 }
@@ -35,7 +35,7 @@ def digest(run: Run) -> str:
     for t, kind, det in run.events:
         h.update(f"{t!r} {kind} {det}\n".encode())
     for r in run.radar_reads:
-        h.update(repr(r).encode())
+        h.update(repr(sorted((k, v) for k, v in r.items() if k != "truth")).encode())
     h.update(json.dumps(run.metrics, sort_keys=True, default=str).encode())
     return h.hexdigest()[:16]
 
@@ -101,14 +101,10 @@ def write_outputs(run: Run, out: Path, *, plots: bool = True) -> list[Path]:
         rp = out / "radar.csv"
         with open(rp, "w", newline="") as f:
             w = csv.writer(f)
-            keys = sorted(run.radar_reads[0]) if isinstance(run.radar_reads[0], dict) else None
-            if keys:
-                w.writerow(keys)
-                for r in run.radar_reads:
-                    w.writerow([r[k] for k in keys])
-            else:
-                for r in run.radar_reads:
-                    w.writerow(list(r) if isinstance(r, (tuple, list)) else [r])
+            keys = ("select", "word", "start_mct", "done_mct", "truth_mct")
+            w.writerow(keys)
+            for r in run.radar_reads:
+                w.writerow([r[k] for k in keys])
         written.append(rp)
     dig = digest(run)
     sp = out / "summary.txt"

@@ -23,7 +23,8 @@ from ..world import World
 from .spec import Scenario
 
 SAMPLE_FIELDS = ("t", "mct", "r", "v", "mass", "thrust", "q", "w", "altitude", "gimbals", "cdu",
-                 "cdu_error", "pipa", "dv_sm", "engine_on", "thrust_cmd", "duty", "channels")
+                 "cdu_error", "cdu_rr", "pipa", "dv_sm", "engine_on", "thrust_cmd", "duty",
+                 "idle_mct", "channels")
 
 
 def signed(word: int) -> int:
@@ -115,6 +116,19 @@ def build(sc: Scenario, seed: int):
 
         rrng = rng if sc.dispersions["radar_errors"] else None
         rr_opts = dict(opts.get("rr", {}))
+        if rr_opts.pop("designate", False):
+            # the crew points the antenna at the target before the program takes over
+            if sc.csm is None:
+                raise ScenarioError("designate needs a [csm] target", path=str(sc.path),
+                                    where="devices.rr.designate")
+            from ..devices.rr import gimbal_angles as rr_gimbals
+
+            c = sc.csm
+            target = CSM.circular(altitude_m=c["altitude"], moon=moon,
+                                  inclination_rad=c["inclination"], phase_rad=c["phase"],
+                                  mct0=lgc.mct).state(lgc.mct)[0]
+            los = cbi @ (target - r0)
+            rr_opts["trunnion"], rr_opts["shaft"] = rr_gimbals(los / np.linalg.norm(los))
         if sc.faults["rr_cdu_flood"]:
             rr_opts["cdu_flood"] = sc.faults["rr_cdu_flood"]
         rr = _make(RendezvousRadar, m, rr_opts, "devices.rr", sc, rng=rrng) \
@@ -167,7 +181,12 @@ class Sampler:
     def __init__(self, world: World, every: float, erasable: list[str], lgc, dsky: Dsky):
         self.world, self.lgc, self.dsky = world, lgc, dsky
         self.every = max(1, round(every * Lay.MCT_PER_SECOND)) if every > 0 else 1
-        self.next = world.machine.mct
+        # a whole number of world steps where it can be, so samples fall on step ends
+        for step in (world.coast_step, world.burn_step):
+            if self.every >= step:
+                self.every = round(self.every / step) * step
+                break
+        self.next = world.machine.mct + self.every
         self.rows: dict[str, list] = {k: [] for k in SAMPLE_FIELDS}
         self.erasable = erasable
         self.eras_rows: dict[str, list] = {k: [] for k in erasable}
@@ -191,7 +210,8 @@ class Sampler:
         # step, what the counts stand for (docs/scenarios.md).
         m = world.machine
         if m.mct >= self.next:
-            self.next = m.mct + self.every
+            while self.next <= m.mct:          # on a fixed grid of sample times
+                self.next += self.every
             self.sample(world)
         if world.last.dv is not None and world.imu is not None:
             self.dv_sm += world.imu.csi @ world.last.dv
@@ -219,6 +239,7 @@ class Sampler:
         cdu = [int(m.mem[c]) for c in (Lay.CDUX, Lay.CDUY, Lay.CDUZ)]
         row["cdu"].append(cdu)
         row["cdu_error"].append([cdu_diff(cdu[i], counts(g[i])) for i in range(3)])
+        row["cdu_rr"].append([int(m.mem[Lay.CDUT]), int(m.mem[Lay.CDUS])])
         row["pipa"].append([signed(int(m.mem[c])) for c in (Lay.PIPAX, Lay.PIPAY, Lay.PIPAZ)])
         row["dv_sm"].append(self.dv_sm.copy())
         eng = world.engines
@@ -228,6 +249,7 @@ class Sampler:
         idle = self._idle()
         span = m.mct - mct0
         row["duty"].append(1.0 - (idle - idle0) / span if span > 0 and self.lgc.os else 0.0)
+        row["idle_mct"].append(idle)
         self._duty_at = (m.mct, idle)
         row["channels"].append([int(m.chan[c]) for c in (0o11, 0o12, 0o13, 0o14, 0o30, 0o33)])
         for name in self.erasable:
@@ -319,14 +341,15 @@ def run_scenario(sc: Scenario, *, seed: int | None = None, progress=None) -> Run
     except _StepFailed as e:
         run.ok, run.failure = False, str(e)
     run.wall = time.perf_counter() - t0
-    sampler.sample(world)
+    if sampler.rows["mct"][-1] != world.machine.mct:
+        sampler.sample(world)
     run.samples = sampler.arrays()
     run.transcript = sampler.transcript
     run.events = sampler.events + [(mct * Lay.MCT_SECONDS, "channel", f"{ch:02o}={v:05o}")
                                    for mct, ch, v in world.channel_log]
     run.events.sort(key=lambda e: e[0])
     if "radar" in world.devices:
-        run.radar_reads = list(getattr(world.devices["radar"], "reads", []))
+        run.radar_reads = list(world.devices["radar"].log)
     run.metrics = metrics(run, world)
     for c in sc.checks:
         if c.metric not in run.metrics:
@@ -399,8 +422,11 @@ def metrics(run: Run, world: World) -> dict:
     out["conic_error_max_m"] = float(max(err))
     e = 0.5 * np.einsum("ij,ij->i", s["v"], s["v"]) - mu / np.linalg.norm(s["r"], axis=1)
     out["energy_drift_rel"] = float(np.abs((e - e[0]) / e[0]).max())
-    duty = s["duty"][1:] if len(s["duty"]) > 1 else s["duty"]
-    out["duty_cycle_mean"] = float(np.mean(duty)) if len(duty) else 0.0
+    # from the second sample (after power-up and the fresh start) to the last
+    duty = s["duty"][2:] if len(s["duty"]) > 2 else s["duty"][1:]
+    span = int(s["mct"][-1] - s["mct"][1]) if len(s["mct"]) > 1 else 0
+    out["duty_cycle_mean"] = (1.0 - float(s["idle_mct"][-1] - s["idle_mct"][1]) / span
+                              if span > 0 and world.lgc.os is not None else 0.0)
     out["duty_cycle_max"] = float(np.max(duty)) if len(duty) else 0.0
     out["final_altitude_m"] = float(s["altitude"][-1])
     out["final_mass_kg"] = float(s["mass"][-1])

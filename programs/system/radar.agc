@@ -20,7 +20,7 @@ DNLRVELZ	EQUALS	DNLRVELY +1
 DNLRALT		EQUALS	DNLRVELZ +1	# LR altitude (select 7)
 RADCOUNT	ERASE			# @SP 1 B-14  radar words read
 
-		BANK	23
+		SETLOC	4200		# fixed-fixed: the exit restores the interrupted BBANK
 RADARUPT	TS	BANKRUPT	# the interrupted BBANK (the lead-in's XCH left it in A)
 		CAF	RADSEL
 		EXTEND

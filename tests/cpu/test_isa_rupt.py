@@ -370,7 +370,9 @@ def pulse(engine, counter, kind, value, chans=None):
     ("MCDU", Lay.CDUY, 0o40000, 0o37777),
     ("MCDU", Lay.CDUY, 0o00006, 0o00005),
     ("SHINC", Lay.INLINK, 0o12345, 0o24712),
-    ("SHINC", Lay.INLINK, 0o30001, 0o20002),  # bit 14 shifted out
+    ("SHINC", Lay.INLINK, 0o30001, 0o60002),  # 15 data bits: bit 14 moves up to bit 15
+    ("SHINC", Lay.INLINK, 0o70001, 0o60002),  # bit 15 shifted out
+    ("SHANC", Lay.RNRAD, 0o25252, 0o52525),   # Luminary RADAREAD reads bit 15 of RNRAD
     ("SHANC", Lay.INLINK, 0o12345, 0o24713),
     ("SHANC", Lay.INLINK, 0o00000, 0o00001),
 ])

@@ -8,7 +8,10 @@ from agc.devices.owners import DSKY, IMU, DeviceConflict, Owns, check
 
 
 def test_the_packages_devices_do_not_overlap():
-    check([DSKY, IMU])
+    from agc.devices import drive, engine, imu, lr, radar, rr
+
+    assert imu.OWNS is IMU
+    check([DSKY, imu.OWNS, engine.OWNS, rr.OWNS, lr.OWNS, radar.OWNS, drive.OWNS])
 
 
 def test_a_shared_channel_bit_is_an_error_naming_both():
