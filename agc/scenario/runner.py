@@ -295,6 +295,11 @@ def _condition(cond: dict, lgc, world: World, dsky: Dsky, sampler: Sampler) -> b
         want = str(cond["alarm"])
         ok &= any(kind == "alarm" and int(det, 8) == int(want, 8)
                   for _, kind, det in sampler.events)
+    if "altitude_below_m" in cond:
+        s = world.state
+        alt = (world.terrain.altitude(world.last.csel @ s.r) if world.terrain is not None
+               else float(np.linalg.norm(s.r)) - world.plant.moon.radius)
+        ok &= alt < float(cond["altitude_below_m"])
     if "engine" in cond:
         eng = world.engines
         ok &= bool(eng and eng.burning()) == (str(cond["engine"]).lower() in ("on", "true", "1"))
@@ -322,6 +327,9 @@ def run_scenario(sc: Scenario, *, seed: int | None = None, progress=None) -> Run
             world.step(until)
             if progress is not None:
                 progress(world.machine.mct / end if end else 1.0)
+            if sc.stop_when and _condition(sc.stop_when, lgc, world, dsky, sampler):
+                sampler.events.append((lgc.seconds, "stop", str(sc.stop_when)))
+                raise _Stopped()
 
     try:
         for st in sc.script:
@@ -340,6 +348,8 @@ def run_scenario(sc: Scenario, *, seed: int | None = None, progress=None) -> Run
         advance(end)
     except _StepFailed as e:
         run.ok, run.failure = False, str(e)
+    except _Stopped:
+        pass
     run.wall = time.perf_counter() - t0
     if sampler.rows["mct"][-1] != world.machine.mct:
         sampler.sample(world)
@@ -371,6 +381,10 @@ def run_scenario(sc: Scenario, *, seed: int | None = None, progress=None) -> Run
 
 class _StepFailed(Exception):
     pass
+
+
+class _Stopped(Exception):
+    """The scenario's stop_when condition came true: the run ends there (not a failure)."""
 
 
 def _act(st, sc: Scenario, world: World, dsky: Dsky, sampler: Sampler) -> None:

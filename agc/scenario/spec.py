@@ -176,6 +176,7 @@ class Scenario:
     script: list[Step]
     outputs: dict
     checks: list[Check] = field(default_factory=list)
+    stop_when: dict | None = None
 
 
 def load_scenario(path) -> Scenario:
@@ -203,6 +204,14 @@ def parse_scenario(data: dict, p: Path, file: str) -> Scenario:
     description = sc.string("description", "")
     duration = sc.number("duration", required=True, min=0.0, max=30 * 86400.0)
     seed = sc.integer("seed", 0, min=0)
+    stop = sc.get("stop_when")
+    if stop is not None:
+        if not isinstance(stop, dict) or not stop:
+            sc.fail("stop_when", "must be a table such as {altitude_below_m = 0.0}")
+        for k in stop:
+            if k not in CONDITIONS | {"altitude_below_m"}:
+                sc.fail(f"stop_when.{k}", "unknown condition (one of "
+                        f"{', '.join(sorted(CONDITIONS | {'altitude_below_m'}))})")
     sc.done()
 
     ro = top.table("rope")
@@ -269,7 +278,7 @@ def parse_scenario(data: dict, p: Path, file: str) -> Scenario:
 
     return Scenario(p, name, description, duration, seed, rope, pads,
                     nouns[0] if nouns else None, truth, csm, terrain, devices, faults,
-                    dispersions, script, outputs, checks)
+                    dispersions, script, outputs, checks, stop)
 
 
 def _truth(r: _Reader) -> dict:

@@ -1,0 +1,96 @@
+"""A scenario's script (keys, waits by time and by DSKY state, crew inputs), its stop
+condition, and what `agc run SCENARIO` writes (docs/scenarios.md)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from agc.scenario import load_scenario, run_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+
+KEYS = """
+[scenario]
+name = "keys"
+duration = 8.0
+[truth]
+orbit = { altitude_nmi = 80.0 }
+harmonics = false
+[[script]]
+at = 1.0
+keys = "V16N36E"
+[[script]]
+until = { display = "V16N36" }
+timeout = 5.0
+[[script]]
+at = 4.0
+press = "abort"
+[outputs]
+every = 1.0
+[[assert]]
+metric = "restarts"
+equals = 0
+"""
+
+
+def _write(tmp_path, text, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_keys_reach_pinball_and_the_clock_runs(tmp_path):
+    run = run_scenario(load_scenario(_write(tmp_path, KEYS)))
+    assert run.ok, run.failure
+    shown = [line for _, line in run.transcript if "VERB 16 NOUN 36" in line]
+    assert len(shown) >= 2                           # V16 N36 monitors: R3 counts up
+    r3 = [line.split("R3 ")[1][:6] for line in shown]
+    assert len(set(r3)) >= 2
+    assert any(kind == "input" and det == "abort=on" for _, kind, det in run.events)
+    assert not run.samples["channels"][-1][4] & 0o1   # channel 30 bit 1, inverted: pressed
+
+
+def test_an_until_that_never_comes_fails_the_run(tmp_path):
+    text = KEYS.replace('until = { display = "V16N36" }', 'until = { prog = "63" }')
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert not run.ok and "not reached within 5 s" in run.failure
+
+
+def test_stop_when_ends_the_run_early(tmp_path):
+    text = KEYS.replace('duration = 8.0', 'duration = 8.0\nstop_when = { engine = "off" }')
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert run.samples["t"][-1] < 1.5 and run.ok
+    assert any(kind == "stop" for _, kind, _ in run.events)
+
+
+def test_the_cli_writes_the_outputs_and_a_digest(tmp_path):
+    p = _write(tmp_path, KEYS)
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "agc", "run", str(p), "--out", str(out), "--quiet"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    for f in ("telemetry.npz", "telemetry.csv", "dsky.txt", "events.csv", "summary.txt",
+              "metrics.json", "attitude.png", "engine_pipa_duty.png"):
+        assert (out / f).stat().st_size > 0, f
+    digest = [x for x in r.stdout.splitlines() if x.startswith("digest: ")][0]
+    meta = json.loads((out / "metrics.json").read_text())
+    assert digest == "digest: " + meta["digest"]
+    npz = np.load(out / "telemetry.npz")
+    rows = (out / "telemetry.csv").read_text().splitlines()
+    assert len(rows) == 1 + len(npz["t"])
+    assert "VERB 16 NOUN 36" in (out / "dsky.txt").read_text()
+    # the same file and seed again: the same digest
+    r2 = subprocess.run(cmd[:-3] + ["--out", str(tmp_path / "again"), "--quiet", "--no-plots"],
+                        capture_output=True, text=True)
+    assert digest in r2.stdout
+
+
+def test_a_failed_assertion_exits_1(tmp_path):
+    p = _write(tmp_path, KEYS.replace("equals = 0", "equals = 5"))
+    r = subprocess.run([sys.executable, "-m", "agc", "run", str(p), "--out",
+                        str(tmp_path / "o"), "--quiet", "--no-plots"], capture_output=True,
+                       text=True)
+    assert r.returncode == 1 and "FAIL  restarts = 0" in r.stdout
