@@ -20,6 +20,20 @@ import os
 __all__ = ["AgcError", "RopeError", "SnapshotError", "AsmError", "ScenarioError"]
 
 
+def load_toml(path, error: type["AgcError"]) -> dict:
+    """A TOML file as a dict; an unreadable file or bad TOML is ``error`` naming the file."""
+    import tomllib
+
+    p = os.fspath(path)
+    try:
+        with open(p, "rb") as f:
+            return tomllib.load(f)
+    except OSError as e:
+        raise error(e.strerror or str(e), path=p) from None
+    except tomllib.TOMLDecodeError as e:
+        raise error(f"not TOML: {e}", path=p) from None
+
+
 class AgcError(Exception):
     """Base class of the errors ``agc`` raises about its inputs.
 

@@ -20,11 +20,10 @@ from __future__ import annotations
 
 import os
 import re
-import tomllib
 
 from .asm.address import Address
 from .asm.symbols import TypeInfo
-from .errors import AgcError
+from .errors import AgcError, load_toml
 
 
 class PadLoadError(AgcError):
@@ -100,14 +99,7 @@ def plan_pad(data: dict, symbols, path=None) -> list[tuple[Address, list[int]]]:
 def load_pad(path: str | os.PathLike, symbols, machine) -> int:
     """Apply a pad load file to ``machine`` (all or nothing); returns the words written."""
     p = os.fspath(path)
-    try:
-        with open(p, "rb") as f:
-            data = tomllib.load(f)
-    except OSError as e:
-        raise PadLoadError(e.strerror or str(e), path=p) from None
-    except tomllib.TOMLDecodeError as e:
-        raise PadLoadError(f"not TOML: {e}", path=p) from None
-    plan = plan_pad(data, symbols, p)
+    plan = plan_pad(load_toml(p, PadLoadError), symbols, p)
     n = 0
     for a, words in plan:
         for i, w in enumerate(words):

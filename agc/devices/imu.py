@@ -118,7 +118,7 @@ def rotation_vector(c: np.ndarray) -> np.ndarray:
     return w * (a / s) if s > 1e-12 else w
 
 
-def _short(d: int) -> int:
+def count_diff(d: int) -> int:
     """A difference of CDU counts, the short way round."""
     d %= CDU_COUNTS
     return d - CDU_COUNTS if d > CDU_COUNTS // 2 else d
@@ -257,9 +257,9 @@ class Imu:
             later = now if ahead is None else gimbal_angles(np.asarray(ahead, dtype=float))
             for i, cell in enumerate((Lay.CDUX, Lay.CDUY, Lay.CDUZ)):
                 # first catch up with the gimbal at the fast rate, then follow it
-                catch = _short(counts(now[i]) - self.cdu[i])
+                catch = count_diff(counts(now[i]) - self.cdu[i])
                 self._queue(cell, catch, m.mct, CDU_INTERVAL)
-                follow = _short(counts(later[i]) - counts(now[i]))
+                follow = count_diff(counts(later[i]) - counts(now[i]))
                 if follow:
                     # n pulses a period apart, the last one period before the span ends (a
                     # pulse also waits for an instruction boundary): never late, at most

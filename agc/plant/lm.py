@@ -279,18 +279,9 @@ class LMPlant:
         """Gravitational acceleration (m/s^2, inertial) at r_in at t_s seconds."""
         return self._coast.acceleration(r_in, t_s)
 
-    # one coast step: the arithmetic of CoastIntegrator._rk4, operation for operation
+    # one coast step: CoastIntegrator's own, so an unpowered LM flies exactly its orbit
     def _rk4_coast(self, r, v, t, h):
-        acc = self._coast.acceleration
-        a1 = acc(r, t)
-        r2, v2 = r + 0.5 * h * v, v + 0.5 * h * a1
-        a2 = acc(r2, t + 0.5 * h)
-        r3, v3 = r + 0.5 * h * v2, v + 0.5 * h * a2
-        a3 = acc(r3, t + 0.5 * h)
-        r4, v4 = r + h * v3, v + h * a3
-        a4 = acc(r4, t + h)
-        return (r + (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4),
-                v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4))
+        return self._coast._rk4(r, v, t, h)
 
     # one powered step of (r, v, m, F) and the sensed velocity; x0, xm, x1 are the thrust
     # axis (inertial) at the step's start, middle and end

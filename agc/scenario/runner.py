@@ -12,7 +12,7 @@ import numpy as np
 from .. import layout as Lay
 from ..devices.dsky import Dsky
 from ..devices.engine import Engines
-from ..devices.imu import CDU_COUNTS, CDU_INTERVAL, Imu, body_from_gimbals, counts, gimbal_angles
+from ..devices.imu import CDU_INTERVAL, Imu, count_diff, body_from_gimbals, counts, gimbal_angles
 from ..errors import AgcError, ScenarioError
 from ..plant.csm import CSM
 from ..plant.lm import LMPlant, LMState, quat_from_dcm
@@ -35,8 +35,7 @@ def signed(word: int) -> int:
 
 def cdu_diff(a: int, b: int) -> int:
     """a - b between two CDU angles (two's complement counts), the short way round."""
-    d = (a - b) % CDU_COUNTS
-    return d - CDU_COUNTS if d > CDU_COUNTS // 2 else d
+    return count_diff(a - b)
 
 
 @dataclass

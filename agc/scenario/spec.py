@@ -9,11 +9,10 @@ from __future__ import annotations
 
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import ScenarioError
+from ..errors import ScenarioError, load_toml
 
 REPO = Path(__file__).resolve().parents[2]
 NMI = 1852.0
@@ -181,15 +180,7 @@ class Scenario:
 
 def load_scenario(path) -> Scenario:
     p = Path(os.fspath(path))
-    file = str(path)
-    try:
-        with open(p, "rb") as f:
-            data = tomllib.load(f)
-    except OSError as e:
-        raise ScenarioError(e.strerror or str(e), path=file) from None
-    except tomllib.TOMLDecodeError as e:
-        raise ScenarioError(f"not TOML: {e}", path=file) from None
-    return parse_scenario(data, p, file)
+    return parse_scenario(load_toml(p, ScenarioError), p, str(path))
 
 
 def parse_scenario(data: dict, p: Path, file: str) -> Scenario:
