@@ -68,6 +68,8 @@ class Engines:
         self.on = bool(value & ON_BIT) and not value & OFF_BIT
 
     def update(self, truth=None) -> None:
+        # a GOJAM zeroes channel 11 without a write the world hears of: the engine goes off
+        self.channel_written(Lay.CH_DSALMOUT, int(self.machine.chan[Lay.CH_DSALMOUT]), 0)
         now = int(self.machine.dout[Lay.THRUST, 0])
         n, self._seen = now - self._seen, now
         if n and self.engine == "DPS":

@@ -187,6 +187,7 @@ class Imu:
         the CDU and PIPA pulses for the truth now."""
         m = self.machine
         ch12, ch14 = int(m.chan[Lay.CH_CHAN12]), int(m.chan[Lay.CH_CHAN14])
+        self.channel_written(Lay.CH_CHAN12, ch12, m.mct)   # a GOJAM zeroes it unannounced
         net = []
         for c in CMD:
             now = int(m.dout[c, 0])

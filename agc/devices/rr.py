@@ -44,6 +44,11 @@ axes read through two CDUs; the LGC points it (designate) and reads three discre
   each word read; angle noise σ = 3 mr/3 = 1 mr on each CDU axis, drawn at each update; a fixed
   angle bias on each CDU axis drawn once, σ = 15 mr/3 = 5 mr clipped to ±15 mr ("15 mr max").
   With ``rng=None`` the words and angles are the exact truth, rounded to the nearest count.
+  ``errors="an1.3"`` takes AN-1.3's PGNCS rendezvous-radar model (§5.5.2.3, 1σ) instead:
+  range noise max(0.33 % R, 27 ft) and a bias drawn once, 170 ft beyond 50.8 n.mi. and 27 ft
+  inside; range-rate noise max(0.43 % |Rdot|, 0.43 ft/s) and a 0.33 ft/s bias; line-of-sight
+  noise 1.7 mr at 400 n.mi. falling to 1 mr at 200, 1 mr to 5 n.mi., rising to 3.7 mr at 1 n.mi.
+  and 3.7 mr below, and a 5 mr bias on each axis.
 """
 
 from __future__ import annotations
@@ -73,6 +78,25 @@ RANGE_FLOOR, RDOT_FLOOR = 5.0 * FT, 1.0 * FT     # Table 1.3 "1% ± 5 ft", "1% �
 ANGLE_SIGMA = 0.003 / 3.0                        # rad (3 mr 3σ)
 BIAS_SIGMA, BIAS_MAX = 0.015 / 3.0, 0.015        # rad (15 mr max)
 FLOOD_AHEAD = 1707                               # MCT (20 ms) of flood queued ahead
+ERROR_MODELS = ("table1.3", "an1.3")
+# AN-1.3 §5.5.2.3, 1σ
+AN13_RANGE_FRACTION, AN13_RANGE_FLOOR = 0.0033, 27.0 * FT
+AN13_RANGE_BIAS_FAR, AN13_RANGE_BIAS_NEAR, AN13_BIAS_SWITCH = 170.0 * FT, 27.0 * FT, 50.8 * NMI
+AN13_RDOT_FRACTION, AN13_RDOT_FLOOR, AN13_RDOT_BIAS = 0.0043, 0.43 * FT, 0.33 * FT
+AN13_LOS_BIAS = 0.005
+AN13_LOS_NOISE = ((1.0 * NMI, 0.0037), (5.0 * NMI, 0.001), (200.0 * NMI, 0.001),
+                  (400.0 * NMI, 0.0017))       # (range, sigma) knots, linear between
+
+
+def an13_los_sigma(range_m: float) -> float:
+    """AN-1.3's line-of-sight noise (rad, 1σ) at a range."""
+    knots = AN13_LOS_NOISE
+    if range_m <= knots[0][0]:
+        return knots[0][1]
+    for (r0, s0), (r1, s1) in zip(knots, knots[1:]):
+        if range_m <= r1:
+            return s0 + (s1 - s0) * (range_m - r0) / (r1 - r0)
+    return knots[-1][1]
 
 CH12_ZERO_CDU, CH12_ERROR_ENABLE, CH12_AUTO_TRACK = 0o1, 0o2, 0o20000
 CH33_AUTO_POWER, CH33_LOW_SCALE, CH33_DATA_GOOD = 0o2, 0o4, 0o10
@@ -111,9 +135,13 @@ class RendezvousRadar:
     def __init__(self, machine, *, rng=None, trunnion: float = 0.0, shaft: float = 0.0,
                  powered: bool = True, cdu_fail: bool = False, cdu_flood: float = 0.0,
                  low_scale_below: float = LOW_SCALE_BELOW,
-                 beam_half_angle: float = BEAM_HALF_ANGLE, max_rate: float = MAX_RATE):
+                 beam_half_angle: float = BEAM_HALF_ANGLE, max_rate: float = MAX_RATE,
+                 errors: str = "table1.3"):
+        if errors not in ERROR_MODELS:
+            raise ValueError(f"RR errors {errors!r}: one of {', '.join(ERROR_MODELS)}")
         self.machine = machine
         self.rng = rng
+        self.model = errors
         self.trunnion, self.shaft = float(trunnion), float(shaft)   # true antenna angles
         self.powered, self.cdu_fail = bool(powered), bool(cdu_fail)
         self.low_scale_below = float(low_scale_below)
@@ -128,7 +156,14 @@ class RendezvousRadar:
         self.rdot = None                  # m/s, while locked
         self.low_scale = False
         self.last_mct = machine.mct
-        if rng is not None:
+        self.range_bias = {True: 0.0, False: 0.0}    # far (beyond 50.8 n.mi.), near
+        self.rdot_bias = 0.0
+        if rng is not None and errors == "an1.3":
+            self.bias = rng.normal(0.0, AN13_LOS_BIAS, 2)
+            self.range_bias = {True: float(rng.normal(0.0, AN13_RANGE_BIAS_FAR)),
+                               False: float(rng.normal(0.0, AN13_RANGE_BIAS_NEAR))}
+            self.rdot_bias = float(rng.normal(0.0, AN13_RDOT_BIAS))
+        elif rng is not None:
             self.bias = np.clip(rng.normal(0.0, BIAS_SIGMA, 2), -BIAS_MAX, BIAS_MAX)
         else:
             self.bias = np.zeros(2)
@@ -244,14 +279,21 @@ class RendezvousRadar:
         """The 15-bit word for a radar select code (1 range, 2 range rate); 0 without lock."""
         if not self.locked or self.range is None:
             return 0
+        an13 = self.model == "an1.3"
         if select == RR_RANGE:
             r = self.range
-            if self.rng is not None:
+            if self.rng is not None and an13:
+                r += self.range_bias[r > AN13_BIAS_SWITCH] + self.rng.normal(
+                    0.0, max(AN13_RANGE_FRACTION * r, AN13_RANGE_FLOOR))
+            elif self.rng is not None:
                 r += self.rng.normal(0.0, percent_sigma(r, RANGE_FLOOR))
             return quantise(r / (RANGE_LSB_LOW if self.low_scale else RANGE_LSB_HIGH))
         if select == RR_RDOT:
             rd = self.rdot
-            if self.rng is not None:
+            if self.rng is not None and an13:
+                rd += self.rdot_bias + self.rng.normal(
+                    0.0, max(AN13_RDOT_FRACTION * abs(rd), AN13_RDOT_FLOOR))
+            elif self.rng is not None:
                 rd += self.rng.normal(0.0, percent_sigma(rd, RDOT_FLOOR))
             return quantise(RDOT_BIAS + rd / RDOT_LSB)
         return 0
@@ -261,8 +303,11 @@ class RendezvousRadar:
         t = self.trunnion + self.bias[0]
         s = self.shaft + self.bias[1]
         if self.rng is not None:
-            t += self.rng.normal(0.0, ANGLE_SIGMA)
-            s += self.rng.normal(0.0, ANGLE_SIGMA)
+            sigma = ANGLE_SIGMA
+            if self.model == "an1.3":
+                sigma = an13_los_sigma(self.range) if self.range is not None else AN13_LOS_NOISE[-1][1]
+            t += self.rng.normal(0.0, sigma)
+            s += self.rng.normal(0.0, sigma)
         return t, s
 
     # -- counters and discretes -------------------------------------------------------------

@@ -304,7 +304,7 @@ def _truth(r: _Reader) -> dict:
 
 
 def _csm(r: _Reader) -> dict:
-    out = {"altitude": r.number("altitude_nmi", 60.0, min=1.0) * NMI,
+    out = {"altitude": r.number("altitude_nmi", 80.0, min=1.0) * NMI,
            "phase": math.radians(r.number("phase_deg", 0.0)),
            "inclination": math.radians(r.number("inclination_deg", 0.0, min=-180, max=180))}
     r.done()

@@ -68,3 +68,14 @@ def test_unknown_engine_is_refused():
     lgc = LGC.demo()
     with pytest.raises(ValueError, match="neither DPS nor APS"):
         Engines(lgc.machine, engine="SPS")
+
+
+def test_a_gojam_shuts_the_engine_down():
+    # REF §4: GOJAM zeroes channel 11, so ENGINE ON drops with it
+    m, e = _engines()
+    m.chan[Lay.CH_DSALMOUT] = 0o10000
+    e.channel_written(Lay.CH_DSALMOUT, 0o10000, 0)
+    assert e.burning()
+    m.gojam()
+    e.update()
+    assert not e.burning()

@@ -323,3 +323,32 @@ def test_exact_without_rng():
     rr.update(tr(m, rng_m=12345.6, rdot=-12.3))
     assert {rr.read_word(1) for _ in range(20)} == {round(12345.6 / RANGCONV)}
     assert {rr.read_word(2) for _ in range(20)} == {round(17000 + -12.3 / RDOT_M_S)}
+
+
+def test_error_statistics_match_an_1_3():
+    # AN-1.3 §5.5.2.3 (1 sigma): range noise max(0.33% R, 27 ft), bias 170 ft beyond
+    # 50.8 n.mi.; range rate max(0.43% |Rdot|, 0.43 ft/s), bias 0.33 ft/s; LOS noise 1 mr
+    # between 5 and 200 n.mi.
+    m = idle_machine()
+    rr = RendezvousRadar(m, rng=np.random.default_rng(77), errors="an1.3")
+    write(m, [rr], CH12, 0o20000)
+    n = 4000
+    R, rdot = 100 * NMI, -1000 * FT
+    rr.update(tr(m, rng_m=R, rdot=rdot))
+    assert rr.locked
+    lsb = 8 * RANGCONV                                     # beyond 50 n.mi.: high scale
+    rw = np.array([rr.read_word(1) for _ in range(n)]) * lsb - R
+    sig_r = max(0.0033 * R, 27 * FT)
+    assert np.std(rw) == pytest.approx(math.hypot(sig_r, lsb / math.sqrt(12)), rel=0.05)
+    assert np.mean(rw) == pytest.approx(rr.range_bias[True], abs=4 * sig_r / math.sqrt(n) + lsb)
+    dw = (np.array([rr.read_word(2) for _ in range(n)]) - 17000) * RDOT_M_S - rdot
+    sig_d = max(0.0043 * abs(rdot), 0.43 * FT)
+    assert np.std(dw) == pytest.approx(math.hypot(sig_d, abs(RDOT_M_S) / math.sqrt(12)),
+                                       rel=0.05)
+    ang = np.array([rr.cdu_angles() for _ in range(n)]) - [rr.trunnion, rr.shaft]
+    assert np.std(ang, axis=0) == pytest.approx([0.001, 0.001], rel=0.05)
+    biases = np.array([RendezvousRadar(m, rng=np.random.default_rng(s), errors="an1.3").bias
+                       for s in range(1500)])
+    assert np.std(biases) == pytest.approx(0.005, rel=0.06)      # 5 mr
+    with pytest.raises(ValueError, match="RR errors"):
+        RendezvousRadar(m, errors="guess")
