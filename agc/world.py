@@ -12,6 +12,7 @@ plant never run ahead of each other by more than one step (docs/world.md).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -125,6 +126,11 @@ class World:
                 # a command changed at this MCT: the plant flies to here with the old ones
                 break
         engine, on, cmd = self._commands()
+        if self.engines is not None and self.engines.dropped:
+            # staging: the descent stage stays behind
+            self.state = dataclasses.replace(self.state,
+                                             mass=self.state.mass - self.engines.dropped)
+            self.engines.dropped = 0.0
         att = self._attitude_error()
         n = m.mct - self.state.mct
         t0 = self.state.mct

@@ -12,8 +12,11 @@
   stage, bit 5 auto throttle.  `armed` and `auto_throttle` are device options; `press("abort")`
   / `press("abort_stage")` are the crew's buttons (a scenario's script can press them).
 
-Which engine burns (DPS before staging, APS after) is the device's `engine` option; the plant
-(agc/plant/lm.py) knows the engines' thrust, Isp and lag.
+Which engine burns is the device's `engine` option (DPS before staging, APS after); pressing
+ABORT STAGE stages the LM: from then on ENGINE ON lights the ascent engine, and the world drops
+`descent_stage_kg` from the LM's mass (the descent stage with what is left in it; 0 by
+default, so the mass is the plant's business).  The plant (agc/plant/lm.py) knows the engines'
+thrust, Isp and lag.
 """
 
 from __future__ import annotations
@@ -36,11 +39,14 @@ class Engines:
 
     def __init__(self, machine, *, rng=None, engine: str = "DPS", armed: bool = True,
                  auto_throttle: bool = True, min_thrust: float = 1050 * 4.4482216152605,
-                 max_thrust: float = 10500 * 4.4482216152605):
+                 max_thrust: float = 10500 * 4.4482216152605, descent_stage_kg: float = 0.0):
         self.machine = machine
         if engine not in ("DPS", "APS"):
             raise ValueError(f"engine: {engine!r} is neither DPS nor APS")
         self.engine = engine
+        self.staged = engine == "APS"
+        self.descent_stage_kg = float(descent_stage_kg)
+        self.dropped = 0.0                  # mass (kg) the world is to take off at staging
         self.min_thrust, self.max_thrust = float(min_thrust), float(max_thrust)
         self.thrust_cmd = self.min_thrust   # the DECA's command (N)
         self.pulses = 0                     # net throttle pulses received
@@ -62,6 +68,9 @@ class Engines:
         if name not in CH30:
             raise ValueError(f"unknown engine input {name!r} (one of {', '.join(CH30)})")
         self.inputs[name] = bool(on)
+        if name == "abort_stage" and on and not self.staged:
+            self.staged, self.engine = True, "APS"
+            self.dropped += self.descent_stage_kg
         self._drive_inputs()
 
     def channel_written(self, ch: int, value: int, mct: int) -> None:

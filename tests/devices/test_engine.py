@@ -79,3 +79,14 @@ def test_a_gojam_shuts_the_engine_down():
     m.gojam()
     e.update()
     assert not e.burning()
+
+
+def test_abort_stage_switches_to_the_ascent_engine():
+    m, e = _engines(descent_stage_kg=4000.0)
+    assert e.engine == "DPS" and not e.staged
+    e.press("abort_stage")
+    assert e.engine == "APS" and e.staged and e.dropped == 4000.0
+    assert not m.read_channel(Lay.CH_CHAN30) & 0o10        # bit 4, inverted: pressed
+    e.press("abort_stage", False)
+    e.press("abort_stage")                                  # staging happens once
+    assert e.dropped == 4000.0

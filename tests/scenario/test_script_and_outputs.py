@@ -53,6 +53,14 @@ def test_keys_reach_pinball_and_the_clock_runs(tmp_path):
     assert not run.samples["channels"][-1][4] & 0o1   # channel 30 bit 1, inverted: pressed
 
 
+def test_abort_stage_leaves_the_descent_stage_behind(tmp_path):
+    text = KEYS.replace('press = "abort"', 'press = "abort_stage"') + (
+        "[devices.engines]\ndescent_stage_kg = 5000.0\n")
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert run.samples["mass"][0] == 15000.0 and run.samples["mass"][-1] == 10000.0
+    assert run.world.engines.engine == "APS"
+
+
 def test_an_until_that_never_comes_fails_the_run(tmp_path):
     text = KEYS.replace('until = { display = "V16N36" }', 'until = { prog = "63" }')
     run = run_scenario(load_scenario(_write(tmp_path, text)))
