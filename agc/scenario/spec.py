@@ -21,7 +21,10 @@ FT = 0.3048
 SECTIONS = {"scenario", "rope", "truth", "csm", "terrain", "devices", "faults", "dispersions",
             "script", "outputs", "assert"}
 DEVICES = {"imu", "engines", "rr", "lr", "radar"}
-METRICS_HELP = "see docs/scenarios.md for the metrics"
+METRICS = ("alarm_count", "alarms", "burn_time_s", "cdu_error_max_counts", "conic_error_max_m",
+           "duration_s", "duty_cycle_max", "duty_cycle_mean", "dv_pipa_mps", "dv_truth_mps",
+           "energy_drift_rel", "final_altitude_m", "final_mass_kg", "pipa_error_max_pulses",
+           "radar_reads", "restarts")                # docs/scenarios.md, "Metrics"
 
 
 class _Reader:
@@ -262,6 +265,8 @@ def parse_scenario(data: dict, p: Path, file: str) -> Scenario:
         r = _Reader(item, f"assert[{i}]", file)
         c = Check(r.string("metric") or r.fail("metric", "is required"),
                   r.number("min"), r.number("max"), r.get("equals"), r.where("metric"))
+        if c.metric not in METRICS:
+            r.fail("metric", f"unknown metric {c.metric!r} (one of {', '.join(METRICS)})")
         if c.min is None and c.max is None and c.equals is None:
             r.fail("metric", "needs min, max or equals")
         r.done()

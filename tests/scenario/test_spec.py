@@ -47,7 +47,9 @@ def test_a_minimal_scenario_reads_with_defaults(tmp_path):
     (GOOD + "[[script]]\nat = 1.0\nuntil = {prog = '63'}\n", "script[0].at", "exactly one"),
     (GOOD + "[[script]]\nuntil = {weather = 'fine'}\n", "script[0].until.weather",
      "unknown condition"),
-    (GOOD + "[[assert]]\nmetric = 'x'\n", "assert[0].metric", "needs min, max or equals"),
+    (GOOD + "[[assert]]\nmetric = 'duty_cycle_mean'\n", "assert[0].metric",
+     "needs min, max or equals"),
+    (GOOD + "[[assert]]\nmetric = 'speed'\nmax = 1\n", "assert[0].metric", "unknown metric"),
     (GOOD + "[terrain]\nkind = 'profile'\ndistances_m = [0, 0]\nheights_m = [1, 2]\n",
      "terrain.distances_m", "strictly increasing"),
     ("[scenario\n", None, "not TOML"),
@@ -69,3 +71,27 @@ def test_the_cli_reports_a_bad_scenario_in_one_line(tmp_path):
     assert r.returncode != 0
     lines = [x for x in r.stderr.splitlines() if x.strip()]
     assert len(lines) == 1 and "scenario.duration" in lines[0] and "Traceback" not in r.stderr
+
+
+def test_a_bad_device_option_names_the_device(tmp_path):
+    from agc.scenario import run_scenario
+
+    sc = _load(tmp_path, GOOD + "[devices.imu]\nwobble = 3\n")
+    with pytest.raises(ScenarioError, match="unexpected keyword argument 'wobble'") as e:
+        run_scenario(sc)
+    assert e.value.where == "devices.imu"
+    sc = _load(tmp_path, GOOD + "[devices.engines]\nengine = 'SPS'\n")
+    with pytest.raises(ScenarioError, match="neither DPS nor APS") as e:
+        run_scenario(sc)
+    assert e.value.where == "devices.engines"
+    sc = _load(tmp_path, GOOD + "[outputs]\nerasable = ['NOSUCH']\n")
+    with pytest.raises(ScenarioError, match="no such symbol in the rope: NOSUCH"):
+        run_scenario(sc)
+
+
+def test_the_metrics_a_run_computes_are_the_ones_a_file_may_name(tmp_path):
+    from agc.scenario import run_scenario
+    from agc.scenario.spec import METRICS
+
+    run = run_scenario(_load(tmp_path, GOOD.replace("10.0", "2.0")))
+    assert set(run.metrics) == set(METRICS)
