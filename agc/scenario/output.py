@@ -146,7 +146,7 @@ def plot(run: Run, out: Path) -> list[Path]:
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     ax[0].plot(t, s["pipa"] * 0.01)
     ax[0].plot(t, s["dv_sm"], "k:", linewidth=0.8)
-    ax[0].set_ylabel("PIPA counts x 1 cm/s\n(dotted: truth)")
+    ax[0].set_ylabel("PIPA counts x 1 cm/s (m/s)\n(dotted: truth)")
     ax[1].plot(t, s["thrust"] / 1000.0)
     ax[1].set_ylabel("thrust (kN)")
     ax[2].plot(t, 100 * s["duty"])

@@ -402,6 +402,8 @@ def _act(st, sc: Scenario, world: World, dsky: Dsky, sampler: Sampler) -> None:
             sampler.poll_dsky()
             if ch.upper() == "P" or ch.upper() == "PRO":
                 dsky.release_pro()
+    if st.fault:
+        _fault(st, sc, world, sampler)
     for name, on in ((st.press, True), (st.release, False)):
         if name:
             eng = world.engines
@@ -411,6 +413,21 @@ def _act(st, sc: Scenario, world: World, dsky: Dsky, sampler: Sampler) -> None:
                 raise ScenarioError(str(e), path=str(sc.path), where=st.where) from None
             sampler.events.append((world.machine.mct * Lay.MCT_SECONDS, "input",
                                    f"{name}={'on' if on else 'off'}"))
+
+
+def _fault(st, sc: Scenario, world: World, sampler: Sampler) -> None:
+    radar = "lr" if st.fault.startswith("lr") else "rr"
+    dev = world.devices.get(radar)
+    if dev is None:
+        raise ScenarioError(f"fault {st.fault} needs the {radar.upper()} ([devices.{radar}])",
+                            path=str(sc.path), where=f"{st.where}.fault")
+    if st.fault == "rr_cdu_flood":
+        dev.set_flood(st.value)
+    elif st.fault == "rr_cdu_fail":
+        dev.set_cdu_fail(st.value)
+    else:
+        dev.set_power(not st.value)
+    sampler.events.append((world.machine.mct * Lay.MCT_SECONDS, "fault", f"{st.fault}={st.value}"))
 
 
 # -- metrics --------------------------------------------------------------------------------------

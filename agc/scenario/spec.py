@@ -147,6 +147,8 @@ class Step:
     keys: str | None = None
     press: str | None = None
     release: str | None = None
+    fault: str | None = None
+    value: object = None
     where: str = ""
 
 
@@ -359,5 +361,15 @@ def _step(r: _Reader) -> Step:
     s.keys = r.string("keys")
     s.press = r.string("press")
     s.release = r.string("release")
+    s.fault = r.string("fault", choices=set(FAULTS))
+    if s.fault is not None:
+        kind = FAULTS[s.fault]
+        s.value = (r.number("value", required=True, min=0.0) if kind is float
+                   else r.boolean("value", True))
     r.done()
     return s
+
+
+# faults a script can set at a time: name -> the kind of its value
+FAULTS = {"rr_cdu_flood": float, "rr_cdu_fail": bool, "rr_power_off": bool,
+          "lr_power_off": bool}

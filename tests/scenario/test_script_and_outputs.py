@@ -102,3 +102,19 @@ def test_a_failed_assertion_exits_1(tmp_path):
                         str(tmp_path / "o"), "--quiet", "--no-plots"], capture_output=True,
                        text=True)
     assert r.returncode == 1 and "FAIL  restarts = 0" in r.stdout
+
+
+def test_a_fault_set_by_the_script_starts_then(tmp_path):
+    # the RR CDU flood from 4 s on: the counter cycles rise by 2 x 6400/s from then
+    text = KEYS.replace('[[script]]\nat = 4.0\npress = "abort"',
+                        '[[script]]\nat = 4.0\nfault = "rr_cdu_flood"\nvalue = 6400.0') + \
+        "[devices.rr]\n"
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert any(kind == "fault" and det == "rr_cdu_flood=6400.0" for _, kind, det in run.events)
+    duty = dict(zip(np.round(run.samples["t"]).astype(int), run.samples["duty"]))
+    assert duty[3] < 0.05 and duty[7] > 0.15         # 15 % more once the flood is on
+    bad = KEYS.replace('press = "abort"', 'fault = "lr_power_off"')
+    from agc.errors import ScenarioError
+    import pytest
+    with pytest.raises(ScenarioError, match="needs the LR"):
+        run_scenario(load_scenario(_write(tmp_path, bad, "b.toml")))
