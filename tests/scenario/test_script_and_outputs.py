@@ -118,3 +118,73 @@ def test_a_fault_set_by_the_script_starts_then(tmp_path):
     import pytest
     with pytest.raises(ScenarioError, match="needs the LR"):
         run_scenario(load_scenario(_write(tmp_path, bad, "b.toml")))
+
+
+FLASHER = """
+$%s
+
+		SETLOC	1350
+VI		ERASE			# @SP 1 B-14  a speed-like number the display shows
+HDOT		ERASE			# @SP 1 B-14
+H		ERASE			# @SP 1 B-14
+ANSWER		ERASE			# @SP 1 B-14  2 after PRO
+		SETLOC	5100
+PJOB		CAF	VN0662
+		TC	NVSUB
+		TC	ENDOFJOB
+		TC	FLASHON
+		TC	ENDIDLE
+		TC	ENDOFJOB
+		TC	PROCEED
+		TC	ENDOFJOB
+PROCEED		CAF	TWO62
+		TS	ANSWER
+		TC	ENDOFJOB
+VN0662		OCT	01476		# verb 06, noun 62
+TWO62		DEC	2
+
+		SETLOC	4400
+RESTARTTAB	ADRES	GROUP1
+		OCT	0
+		OCT	0
+		OCT	0
+		OCT	0
+		OCT	0
+GROUP1		DEC	1
+		DEC	1		# phase 1: a NOVAC job
+		OCT	20000		#   priority 20
+		2CADR	PJOB
+"""
+
+
+def test_until_a_flashing_v06n62_then_pro(tmp_path):
+    (tmp_path / "prog.agc").write_text(FLASHER % (ROOT / "programs" / "system" / "system.agc"))
+    (tmp_path / "nouns.toml").write_text(
+        '[62]\ncomponents = ["VI", "HDOT", "H"]\nformats = ["whole", "whole", "whole"]\n')
+    (tmp_path / "pad.toml").write_text(
+        '[set]\nVI = 5560\nHDOT = -3\nH = 1000\n[octal]\nPHASE1 = "00001"\n'
+        '"-PHASE1" = "77776"\n' + "".join(f'"-PHASE{g}" = "77777"\n' for g in range(2, 7)))
+    text = """
+[scenario]
+duration = 10.0
+[rope]
+source = "prog.agc"
+pad = "pad.toml"
+[truth]
+orbit = { altitude_nmi = 80.0 }
+harmonics = false
+[[script]]
+until = { display = "V06N62", flashing = true }
+timeout = 5.0
+keys = "P"
+[[script]]
+until = { flashing = false }
+timeout = 3.0
+[outputs]
+erasable = ["ANSWER"]
+"""
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert run.ok, run.failure
+    assert run.samples["erasable_ANSWER"][-1] == 2          # ENDIDLE's PRO return
+    shown = [line for _, line in run.transcript if "VERB 06 NOUN 62" in line]
+    assert shown and "R1 +05560" in shown[0] and "R3 +01000" in shown[0]
