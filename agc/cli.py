@@ -305,9 +305,20 @@ def cmd_dsky(args) -> int:
     from .devices.wire import WireServer
     from .system import SYSTEM_SOURCE
 
-    system = args.rope is None and not args.demo
-    lgc = _make_lgc(str(SYSTEM_SOURCE) if system else args.rope, "kernel", not args.no_alarms)
-    pad = args.pad if args.pad is not None else (str(SYSTEM_DEMO_PAD) if system else None)
+    world = None
+    if args.rope is not None and args.rope.lower().endswith(".toml"):
+        # a scenario's LGC, devices and plant, interactively (its script is not played)
+        from .scenario import load_scenario
+        from .scenario.runner import build
+
+        sc = load_scenario(args.rope)
+        lgc, world, _ = build(sc, sc.seed)
+        system, pad = False, None
+    else:
+        system = args.rope is None and not args.demo
+        lgc = _make_lgc(str(SYSTEM_SOURCE) if system else args.rope, "kernel",
+                        not args.no_alarms)
+        pad = args.pad if args.pad is not None else (str(SYSTEM_DEMO_PAD) if system else None)
     if pad is not None:
         if lgc.os is None:
             raise AgcError("--pad needs a rope assembled from source (.agc)")
@@ -324,7 +335,7 @@ def cmd_dsky(args) -> int:
                   file=sys.stderr)
     if not args.headless:
         from .ui.dsky_app import DskyApp
-        DskyApp(lgc, speed=args.speed, server=server).run()
+        DskyApp(lgc, speed=args.speed, server=server, world=world).run()
         return 0
     print(f"agc dsky: {lgc.rope_path or args.rope} on {args.host}:{server.port} "
           f"(DSKY wire, LM), {args.speed:g}x real time; Ctrl-C stops", flush=True)
@@ -333,7 +344,7 @@ def cmd_dsky(args) -> int:
     lgc_t0 = lgc.seconds
     try:
         while args.seconds is None or lgc.seconds - lgc_t0 < args.seconds:
-            lgc.run(seconds=slice_s)
+            (world or lgc).run(seconds=slice_s)
             server.poll(0.0)
             # pace: LGC time runs args.speed times faster than the wall clock
             ahead = (lgc.seconds - lgc_t0) / args.speed - (time.perf_counter() - t0)
@@ -390,7 +401,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--force", action="store_true", help="write even if a bank checksum is wrong")
     b.set_defaults(func=cmd_binsource)
     k = sub.add_parser("dsky", help="run a rope with the DSKY on the community's socket wire")
-    k.add_argument("rope", nargs="?", help="rope image (.bin/.binsource) or source (.agc); "
+    k.add_argument("rope", nargs="?", help="rope image (.bin/.binsource), source (.agc), or a "
+                   "scenario (.toml: its LGC with its devices and plant, script not played); "
                    "default: the project rope (its PINBALL answers the keys)")
     k.add_argument("--demo", action="store_true", help="the hand-encoded demonstration rope")
     k.add_argument("--pad", "--load", dest="pad",

@@ -53,9 +53,10 @@ class DskyApp(App):
 
     TICK = 0.05  # seconds of wall time between display updates
 
-    def __init__(self, lgc, *, speed: float = 1.0, server=None):
+    def __init__(self, lgc, *, speed: float = 1.0, server=None, world=None):
         super().__init__()
         self.lgc = lgc
+        self.world = world        # agc.world.World: the devices and the plant run along
         self.dsky = Dsky(lgc)
         self.speed = speed
         self.server = server
@@ -79,7 +80,7 @@ class DskyApp(App):
 
     # --- running ------------------------------------------------------------------------------
     def tick(self) -> None:
-        self.lgc.run(seconds=self.TICK * self.speed)
+        (self.world or self.lgc).run(seconds=self.TICK * self.speed)
         if self.server is not None:
             self.server.poll(0.0)
         if self._pro_release is not None and self.lgc.seconds >= self._pro_release:

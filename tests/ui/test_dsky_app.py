@@ -2,6 +2,7 @@
 
 import asyncio
 
+from agc import layout as Lay
 from agc.system import LGC
 from agc.ui.dsky_app import DskyApp
 
@@ -99,3 +100,27 @@ def test_v16n36_on_the_project_rope_shows_the_clock_running():
 
     seen = _run(go())
     assert len(set(seen)) >= 2, "the clock did not run on the screen"
+
+
+def test_a_scenario_runs_its_world_under_the_terminal_dsky():
+    # agc dsky SCENARIO.toml: the scenario's LGC with its devices and plant; the world's
+    # clock advances with the machine's and the IMU's CDUs count
+    from pathlib import Path
+
+    from agc.scenario import load_scenario
+    from agc.scenario.runner import build
+
+    sc = load_scenario(Path(__file__).resolve().parents[2] / "scenarios" / "coast_1h.toml")
+    lgc, world, _ = build(sc, sc.seed)
+    app = DskyApp(lgc, speed=20.0, world=world)
+
+    async def go():
+        async with app.run_test(size=(80, 24)) as pilot:
+            for _ in range(40):
+                await pilot.pause(0.05)
+                if world.state.mct > 85333:
+                    break
+
+    _run(go())
+    assert world.state.mct == lgc.mct > 85333            # the plant kept pace with the LGC
+    assert lgc.machine.mem[Lay.CDUY] != 0                # the IMU counted the gimbals
