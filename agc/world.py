@@ -105,6 +105,10 @@ class World:
     def step(self, until_mct: int | None = None) -> None:
         """One world step (shorter if ``until_mct`` comes first)."""
         m = self.machine
+        # the commands in force over this step: a write that changes them ends the step, and
+        # the new ones act from the next (so from the MCT of the write)
+        engine, on, cmd = self._commands()
+        att = self._attitude_error()
         span = self._span()
         # steps end on a grid of their span, so that an overshoot (a native service or an
         # interpretive op can carry the machine a few ms past a target) does not accumulate
@@ -125,17 +129,15 @@ class World:
                     d.channel_written(stop.channel, stop.value, m.mct)
                 # a command changed at this MCT: the plant flies to here with the old ones
                 break
-        engine, on, cmd = self._commands()
+        n = m.mct - self.state.mct
+        t0 = self.state.mct
+        self.state, dv = self.plant.advance(self.state, n, engine=engine, on=on,
+                                            thrust_cmd=cmd, att_error=att)
         if self.engines is not None and self.engines.dropped:
             # staging: the descent stage stays behind
             self.state = dataclasses.replace(self.state,
                                              mass=self.state.mass - self.engines.dropped)
             self.engines.dropped = 0.0
-        att = self._attitude_error()
-        n = m.mct - self.state.mct
-        t0 = self.state.mct
-        self.state, dv = self.plant.advance(self.state, n, engine=engine, on=on,
-                                            thrust_cmd=cmd, att_error=att)
         self.last = self.truth(dv=dv, dt=(m.mct - t0) * Lay.MCT_SECONDS)
         self.last.horizon = self._span()
         if self.on_advance is not None:
