@@ -61,6 +61,9 @@ class DskyApp(App):
         self.speed = speed
         self.server = server
         self._pro_release = None
+        self._keys: list[str] = []     # keys not yet given to the LGC: one a tick, so a fast
+                                       # typist (or a paste) never overwrites channel 15 before
+                                       # the LGC has read the key before
 
     def compose(self) -> ComposeResult:
         with Horizontal(id="top"):
@@ -80,6 +83,8 @@ class DskyApp(App):
 
     # --- running ------------------------------------------------------------------------------
     def tick(self) -> None:
+        if self._keys:
+            self._deliver(self._keys.pop(0))
         (self.world or self.lgc).run(seconds=self.TICK * self.speed)
         if self.server is not None:
             self.server.poll(0.0)
@@ -139,6 +144,9 @@ class DskyApp(App):
 
     # --- keys ---------------------------------------------------------------------------------
     def action_key(self, name: str) -> None:
+        self._keys.append(name)
+
+    def _deliver(self, name: str) -> None:
         self.dsky.press(name)
         if name == "PRO":
             self._pro_release = self.lgc.seconds + 0.5

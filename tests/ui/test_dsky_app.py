@@ -29,6 +29,7 @@ def test_keys_reach_the_lgc_and_the_display_shows_the_channels():
 
     panel, status = _run(go())
     assert "00" in panel and "PROG" in panel
+    # pressed faster than the LGC runs, none is lost: they go in one a tick
     assert "MCT" in status and "LGC" in status
     # the demo rope counts KEYRUPT1s in 0102 and keeps the last code in 0103
     assert lgc.read(0o102) == 4 and lgc.read(0o103) == 0o37  # NOUN last
@@ -47,6 +48,7 @@ def test_buttons_and_pro():
                 if lgc.read(0o103) == 0o34:
                     break
             app.action_key("PRO")  # what the p binding and the PRO button call
+            app.tick()             # keys reach the LGC one a tick
             pressed = not lgc.machine.read_channel(0o32) & 0o20000
             t = lgc.seconds
             while lgc.seconds < t + 0.6:  # PRO is held half a second of LGC time
