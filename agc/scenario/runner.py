@@ -291,6 +291,7 @@ def _condition(cond: dict, lgc, world: World, dsky: Dsky, sampler: Sampler) -> b
     if "flashing" in cond:
         ok &= ("VERB/NOUN FLASH" in d.flashing) == bool(cond["flashing"])
     if "alarm" in cond:
+        sampler.poll_alarms()
         want = str(cond["alarm"])
         ok &= any(kind == "alarm" and int(det, 8) == int(want, 8)
                   for _, kind, det in sampler.events)

@@ -204,10 +204,7 @@ def parse_scenario(data: dict, p: Path, file: str) -> Scenario:
     if stop is not None:
         if not isinstance(stop, dict) or not stop:
             sc.fail("stop_when", "must be a table such as {altitude_below_m = 0.0}")
-        for k in stop:
-            if k not in CONDITIONS | {"altitude_below_m"}:
-                sc.fail(f"stop_when.{k}", "unknown condition (one of "
-                        f"{', '.join(sorted(CONDITIONS | {'altitude_below_m'}))})")
+        _check_condition(sc, "stop_when", stop, extra=("altitude_below_m",))
     sc.done()
 
     ro = top.table("rope")
@@ -341,7 +338,31 @@ def _terrain(r: _Reader) -> dict:
     return out
 
 
-CONDITIONS = {"prog", "display", "flashing", "alarm", "engine", "metric_below"}
+CONDITIONS = {"prog", "display", "flashing", "alarm", "engine"}
+
+
+def _check_condition(r: "_Reader", key: str, cond: dict, extra=()) -> None:
+    """Each condition's value of the right kind (docs/scenarios.md)."""
+    import re
+
+    allowed = CONDITIONS | set(extra)
+    for k, v in cond.items():
+        where = f"{key}.{k}"
+        if k not in allowed:
+            r.fail(where, f"unknown condition (one of {', '.join(sorted(allowed))})")
+        ok = {"prog": lambda: re.fullmatch(r"\d{1,2}", str(v)) is not None,
+              "display": lambda: isinstance(v, str) and re.fullmatch(r"V\d\d(N\d\d)?", v.upper()),
+              "flashing": lambda: isinstance(v, bool),
+              "alarm": lambda: isinstance(v, str) and re.fullmatch(r"[0-7]{1,5}", v),
+              "engine": lambda: isinstance(v, str) and v.lower() in ("on", "off"),
+              "altitude_below_m": lambda: isinstance(v, (int, float)) and not isinstance(v, bool),
+              }[k]()
+        if not ok:
+            want = {"prog": "a program number such as \"63\"",
+                    "display": "a verb and noun such as \"V06N62\"",
+                    "flashing": "true or false", "alarm": "an octal code such as \"1202\"",
+                    "engine": "\"on\" or \"off\"", "altitude_below_m": "a number"}[k]
+            r.fail(where, f"must be {want}, not {v!r}")
 
 
 def _step(r: _Reader) -> Step:
@@ -351,9 +372,7 @@ def _step(r: _Reader) -> Step:
     if u is not None:
         if not isinstance(u, dict) or not u:
             r.fail("until", "must be a table such as {prog = \"00\"} or {display = \"V06N62\", flashing = true}")
-        for k in u:
-            if k not in CONDITIONS:
-                r.fail(f"until.{k}", f"unknown condition (one of {', '.join(sorted(CONDITIONS))})")
+        _check_condition(r, "until", u, extra=("altitude_below_m",))
         s.until = dict(u)
     if (s.at is None) == (s.until is None):
         r.fail("at", "each script step needs exactly one of at (seconds) or until (a condition)")

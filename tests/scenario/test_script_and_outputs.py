@@ -188,3 +188,11 @@ erasable = ["ANSWER"]
     assert run.samples["erasable_ANSWER"][-1] == 2          # ENDIDLE's PRO return
     shown = [line for _, line in run.transcript if "VERB 06 NOUN 62" in line]
     assert shown and "R1 +05560" in shown[0] and "R3 +01000" in shown[0]
+
+
+def test_until_an_alarm(tmp_path):
+    # the project rope's cold start (no restart group set) raises 1107 (docs/operating_layer.md)
+    text = KEYS.replace('at = 1.0\nkeys = "V16N36E"', 'until = { alarm = "1107" }\ntimeout = 2.0')
+    run = run_scenario(load_scenario(_write(tmp_path, text)))
+    assert run.ok, run.failure
+    assert run.metrics["alarms"] == ["01107"]
