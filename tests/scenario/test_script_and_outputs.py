@@ -192,7 +192,18 @@ erasable = ["ANSWER"]
 
 def test_until_an_alarm(tmp_path):
     # the project rope's cold start (no restart group set) raises 1107 (docs/operating_layer.md)
-    text = KEYS.replace('at = 1.0\nkeys = "V16N36E"', 'until = { alarm = "1107" }\ntimeout = 2.0')
+    text = """
+[scenario]
+duration = 3.0
+[truth]
+orbit = { altitude_nmi = 80.0 }
+harmonics = false
+[[script]]
+until = { alarm = "1107" }
+timeout = 2.0
+keys = "V05N09E"
+"""
     run = run_scenario(load_scenario(_write(tmp_path, text)))
     assert run.ok, run.failure
     assert run.metrics["alarms"] == ["01107"]
+    assert any("VERB 05 NOUN 09 R1  01107" in line for _, line in run.transcript)
