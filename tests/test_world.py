@@ -10,6 +10,7 @@ import pytest
 from agc import layout as Lay
 from agc.scenario import load_scenario
 from agc.scenario.runner import build
+from sched.rope import GROUP1_PAD, restart_table   # tests/ is on sys.path
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -24,27 +25,14 @@ LIGHT		CAF	ENGON
 		TC	TASKOVER
 ENGON		OCT	10000
 
-		SETLOC	4400
-RESTARTTAB	ADRES	GROUP1
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
-GROUP1		DEC	1
-		DEC	3		# phase 1: a waitlist task
-		DEC	250		#   2.5 s after the restart
-		EBANK=	LST1
-		2CADR	LIGHT
 """
 
 
 @pytest.fixture
 def world(tmp_path):
-    (tmp_path / "prog.agc").write_text(IGNITER % (ROOT / "programs" / "system" / "system.agc"))
-    (tmp_path / "pad.toml").write_text(
-        '[octal]\nPHASE1 = "00001"\n"-PHASE1" = "77776"\n'
-        + "".join(f'"-PHASE{g}" = "77777"\n' for g in range(2, 7)))
+    (tmp_path / "prog.agc").write_text(IGNITER % (ROOT / "programs" / "system" / "system.agc")
+                                       + restart_table("3, 372, LIGHT"))   # 250 cs, a task
+    (tmp_path / "pad.toml").write_text(GROUP1_PAD)
     (tmp_path / "s.toml").write_text("""
 [scenario]
 duration = 5.0

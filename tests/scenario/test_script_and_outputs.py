@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from agc.scenario import load_scenario, run_scenario
+from sched.rope import GROUP1_PAD, restart_table   # tests/ is on sys.path
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -143,27 +144,16 @@ PROCEED		CAF	TWO62
 VN0662		OCT	01476		# verb 06, noun 62
 TWO62		DEC	2
 
-		SETLOC	4400
-RESTARTTAB	ADRES	GROUP1
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
-		OCT	0
-GROUP1		DEC	1
-		DEC	1		# phase 1: a NOVAC job
-		OCT	20000		#   priority 20
-		2CADR	PJOB
 """
 
 
 def test_until_a_flashing_v06n62_then_pro(tmp_path):
-    (tmp_path / "prog.agc").write_text(FLASHER % (ROOT / "programs" / "system" / "system.agc"))
+    (tmp_path / "prog.agc").write_text(FLASHER % (ROOT / "programs" / "system" / "system.agc")
+                                       + restart_table("1, 20000, PJOB"))   # a NOVAC job
+
     (tmp_path / "nouns.toml").write_text(
         '[62]\ncomponents = ["VI", "HDOT", "H"]\nformats = ["whole", "whole", "whole"]\n')
-    (tmp_path / "pad.toml").write_text(
-        '[set]\nVI = 5560\nHDOT = -3\nH = 1000\n[octal]\nPHASE1 = "00001"\n'
-        '"-PHASE1" = "77776"\n' + "".join(f'"-PHASE{g}" = "77777"\n' for g in range(2, 7)))
+    (tmp_path / "pad.toml").write_text('[set]\nVI = 5560\nHDOT = -3\nH = 1000\n' + GROUP1_PAD)
     text = """
 [scenario]
 duration = 10.0

@@ -51,3 +51,9 @@ def restart_table(*entries: str) -> str:
         kind, value, label = [x.strip() for x in e.split(",")]
         lines += [f"\t\tDEC\t{kind}", f"\t\tOCT\t{value}", f"\t\t2CADR\t{label}"]
     return "\n".join(lines) + "\n"
+
+
+# A pad load (docs/padload.md) with restart group 1 at phase 1 and the others inactive, for
+# scenarios whose rope starts its program from RESTARTTAB (the first GOPROG restarts it).
+GROUP1_PAD = ('[octal]\nPHASE1 = "00001"\n"-PHASE1" = "77776"\n'
+              + "".join(f'"-PHASE{g}" = "77777"\n' for g in range(2, C.RESTART_GROUPS + 1)))
