@@ -109,7 +109,7 @@ class World:
         # the new ones act from the next (so from the MCT of the write)
         engine, on, cmd = self._commands()
         att = self._attitude_error()
-        span = self._span()
+        span = self._span(on, att)
         # steps end on a grid of their span, so that an overshoot (a native service or an
         # interpretive op can carry the machine a few ms past a target) does not accumulate
         end = (m.mct // span + 1) * span
@@ -139,7 +139,7 @@ class World:
                                              mass=self.state.mass - self.engines.dropped)
             self.engines.dropped = 0.0
         self.last = self.truth(dv=dv, dt=(m.mct - t0) * Lay.MCT_SECONDS)
-        self.last.horizon = self._span()
+        self.last.horizon = self._span(self._commands()[1], self._attitude_error())
         if self.on_advance is not None:
             self.on_advance(self)
         for d in self.devices.values():
@@ -148,11 +148,10 @@ class World:
     def _attitude_error(self):
         return self.imu.attitude_error(self.state.cbi) if self.imu is not None else None
 
-    def _span(self) -> int:
-        """The next step's length: short while an engine burns or tails off, or the control
-        model is flying the attitude; long in free coast."""
-        engine, on, cmd = self._commands()
-        busy = on or self.state.thrust > 0.0 or self._attitude_error() is not None
+    def _span(self, on: bool, att) -> int:
+        """A step's length: short while an engine burns (``on``) or tails off, or the control
+        model is flying an attitude error (``att``); long in free coast."""
+        busy = on or self.state.thrust > 0.0 or att is not None
         return self.burn_step if busy else self.coast_step
 
     @staticmethod

@@ -49,7 +49,6 @@ class Engines:
         self.dropped = 0.0                  # mass (kg) the world is to take off at staging
         self.min_thrust, self.max_thrust = float(min_thrust), float(max_thrust)
         self.thrust_cmd = self.min_thrust   # the DECA's command (N)
-        self.pulses = 0                     # net throttle pulses received
         self.on = False
         self._seen = int(machine.dout[Lay.THRUST, 0])
         self.inputs = {"armed": armed, "auto_throttle": auto_throttle, "abort": False,
@@ -82,7 +81,6 @@ class Engines:
         now = int(self.machine.dout[Lay.THRUST, 0])
         n, self._seen = now - self._seen, now
         if n and self.engine == "DPS":
-            self.pulses += n
             self.thrust_cmd = min(self.max_thrust, max(self.min_thrust,
                                                       self.thrust_cmd + n * PULSE_N))
 

@@ -190,7 +190,6 @@ class Sampler:
         self.erasable = erasable
         self.eras_rows: dict[str, list] = {k: [] for k in erasable}
         self.dv_sm = np.zeros(3)
-        self.dv_inertial = np.zeros(3)
         self.transcript: list = []
         self.events: list = []
         self._fail = [0, 0, 0]
@@ -214,7 +213,6 @@ class Sampler:
             self.sample(world)
         if world.last.dv is not None and world.imu is not None:
             self.dv_sm += world.imu.csi @ world.last.dv
-            self.dv_inertial += world.last.dv
 
     def sample(self, world: World) -> None:
         m, s = world.machine, world.state
